@@ -207,8 +207,8 @@
                       <geom name="wheel_rear_R" class="tire" size="0.5 0.32" pos="0 -0.925 0" quat="0.707107 0.707107 0 0"/>
                       <site name="axle_rear_imu" class="imu"/>
                       <site name="axle_rear_L_hub" pos="0 0.925 0" group="4"/>
-                      <site name="axle_rear_L_contact" pos="0 0.925 -0.5" group="4"/>
                       <site name="axle_rear_R_hub" pos="0 -0.925 0" group="4"/>
+                      <site name="axle_rear_L_contact" pos="0 0.925 -0.5" group="4"/>
                       <site name="axle_rear_R_contact" pos="0 -0.925 -0.5" group="4"/>
                     </body>
                   </body>
@@ -631,11 +631,11 @@
     <general name="damper_rear_L" class="damper" tendon="leaf_rear_L"/>
     <general name="leaf_rear_L_fric" class="damper" tendon="leaf_rear_L"/>
     <general name="tire_rear_L" class="tire" site="axle_rear_L_hub" refsite="world_ref" forcerange="0 10000000" gear="0 0 1" biasprm="0 -1800000 -2000"/>
-    <general name="tire_rear_L_fx" site="axle_rear_L_contact" ctrllimited="false"/>
+    <general name="tire_rear_L_fx" site="axle_rear_L_hub" ctrllimited="false"/>
     <general name="damper_rear_R" class="damper" tendon="leaf_rear_R"/>
     <general name="leaf_rear_R_fric" class="damper" tendon="leaf_rear_R"/>
     <general name="tire_rear_R" class="tire" site="axle_rear_R_hub" refsite="world_ref" forcerange="0 10000000" gear="0 0 1" biasprm="0 -1800000 -2000"/>
-    <general name="tire_rear_R_fx" site="axle_rear_R_contact" ctrllimited="false"/>
+    <general name="tire_rear_R_fx" site="axle_rear_R_hub" ctrllimited="false"/>
     <general name="drive_speed" joint="truck_x" input="vel" biastype="affine" gainprm="360040" biasprm="0 0 -360040"/>
     <general name="tire_front_L_fy" site="axle_front_L_contact" refsite="world_ref" ctrlrange="-2 1" ctrllimited="true" gear="0 1" gaintype="affine" biastype="affine" gainprm="-738000 720000 1000" biasprm="738000 -720000 -1000"/>
     <general name="tire_front_R_fy" site="axle_front_R_contact" refsite="world_ref" ctrlrange="-2 1" ctrllimited="true" gear="0 1" gaintype="affine" biastype="affine" gainprm="738000 720000 1000" biasprm="-738000 -720000 -1000"/>

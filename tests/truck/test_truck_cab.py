@@ -196,7 +196,7 @@ def test_pitch_plane_model_has_the_same_tilt_cab():
         if 0.05 < f < 10.0 and e[cab].sum() / e.sum() >= 0.2:
             f_modal.append(f)
     assert len(f_modal) >= 2
-    f_mj = np.array([md.frequency for md in truck_modes(p, opt, f_max=12.0)])
+    f_mj = np.array([md.frequency for md in truck_modes(p, opt, f_max=12.0, damped=False)])
     for f in f_modal:
         assert np.min(np.abs(f_mj / f - 1.0)) < 0.02, (f, f_mj)
 

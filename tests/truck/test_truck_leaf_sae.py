@@ -84,7 +84,7 @@ def test_windup_modes_at_their_closed_form_frequency():
     the lighter frame at the axles couples in more (front −5.7 %, measured with 50 MN/m plates)."""
     from truckride.truck.modes import truck_modes
 
-    modes = truck_modes(WELDED, SAE, f_max=30.0)
+    modes = truck_modes(WELDED, SAE, f_max=30.0, damped=False)
     for a in WELDED.axles:
         kw = windup_rate(a.suspension.spring_rate_per_side, a.suspension.leaf_length)
         f_ref = np.sqrt(kw / (a.unsprung_mass * 0.15**2)) / (2 * np.pi)

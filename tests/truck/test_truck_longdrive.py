@@ -111,3 +111,19 @@ def test_streamed_range_warnings_equal_the_in_memory_ones():
     res = drive_streamed(sim, None, run_in=0.0)
     ref = truck_range_warnings(sim.run(), WELDED)
     assert res.warnings and res.warnings == ref
+
+
+@pytest.mark.slow
+def test_streamed_stationarity_equals_the_in_memory_one():
+    """A 64 s drive (6 windows after the run-in): the streamed window statistics, fed chunk by chunk,
+    are the in-memory acc_stationarity of the same record after the same run-in."""
+    from truckride.range_checks import acc_stationarity
+
+    sim = _periodic_sim(64.0)
+    res = drive_streamed(sim, None, run_in=2.0)
+    ref = acc_stationarity(sim.run().after(2.0))
+    assert res.stationarity.keys() == ref.keys() and len(ref) == 30
+    for ch, r in ref.items():
+        np.testing.assert_allclose(res.stationarity[ch].window_rms, r.window_rms, rtol=1e-12)
+        assert res.stationarity[ch].stationary == r.stationary
+        assert res.stationarity[ch].bandwidth_hz == pytest.approx(r.bandwidth_hz, rel=1e-9)

@@ -19,17 +19,33 @@ def modes():
     return truck_modes(P, f_max=30.0)
 
 
+def _undamped_labelled(params):
+    """(frequency [Hz], label) of the undamped normal modes (K φ = ω² M φ) of the standing truck."""
+    from truckride.truck.equilibrium import static_truck
+    from truckride.truck.linearize import normal_modes
+    from truckride.truck.modes import EnergySplit
+
+    ts, m, d, free = static_truck(params, None)
+    nm = normal_modes(m, d, free)
+    split = EnergySplit(m, d)
+    return [(float(f), split.label(nm.shapes[:, k])[0]) for k, f in enumerate(nm.frequency) if 0.05 < f < 30.0]
+
+
 def test_axle_hop_frequencies(modes):
     """Wheel hop with the sprung mass held: f = sqrt((k_leaf + k_tires)/m_u)/2π per axle
-    (front 9.12 Hz, rear 10.29 Hz); the coupled truck shifts them by < 4 % (measured −3.8 % front,
-    +0.2 % rear: with the cargo body on its mounts the frame's front end — engine, cab and the
+    (front 9.12 Hz, rear 10.29 Hz).  The undamped coupled truck shifts them by < 4 % (measured −3.8 %
+    front, +0.2 % rear: with the cargo body on its mounts the frame's front end — engine, cab and the
     frame's own ~9 Hz torsion — moves with the front axle; with the welded payload it was held,
-    < 2 %)."""
+    < 2 %).  The damped modes' natural frequencies (the listing) lie within 8 % (a single dof's
+    |λ| is sqrt(k/m) whatever its damping; the coupled truck's dampers, axle to frame, are not
+    proportional: measured +6.7 % front (ζ 0.45), −0.2 % rear)."""
+    und = _undamped_labelled(P)
     for a in P.axles:
         k = a.suspension.spring_rate + a.tire.axle_stiffness
         f_ref = np.sqrt(k / a.unsprung_mass) / (2 * np.pi)
+        assert min(abs(f / f_ref - 1) for f, lab in und if lab == f"axle {a.name}") < 0.04
         hop = [md for md in modes if md.label == f"axle {a.name}"]
-        assert min(abs(md.frequency / f_ref - 1) for md in hop) < 0.04
+        assert min(abs(md.frequency / f_ref - 1) for md in hop) < 0.08
 
 
 def test_body_bounce_and_pitch_in_ride_range(modes):
@@ -138,8 +154,64 @@ def test_tall_items_lower_the_first_loaded_bending_mode():
     from truckride.truck.crosscheck import pitch_plane_equivalent
 
     def bend1(params, opt=None):
-        return min(md.frequency for md in truck_modes(params, opt, f_max=12.0) if md.label == "frame bending")
+        return min(md.frequency for md in truck_modes(params, opt, f_max=12.0, damped=False) if md.label == "frame bending")
 
     on_axis = bend1(*pitch_plane_equivalent(WELDED, friction=True))
     as_built = bend1(WELDED)
     assert 7.0 < on_axis < 8.0 and as_built < 0.7 * on_axis
+
+
+def test_damped_modes_of_a_rayleigh_damped_chain():
+    """Three masses on springs (fixed-free chain) with C = αM + βK: the damped modes are the undamped
+    ones with ζ_i = α/(2ω_i) + βω_i/2 exactly (Rayleigh), each frequency with its own ratio."""
+    import scipy.linalg
+
+    from truckride.truck.modes import damped_modes
+
+    m = np.diag([2.0, 1.0, 0.5])
+    k1, k2, k3 = 4.0e4, 2.0e4, 1.0e4
+    k = np.array([[k1 + k2, -k2, 0.0], [-k2, k2 + k3, -k3], [0.0, -k3, k3]])
+    alpha, beta = 0.8, 2.0e-4
+    w2, phi = scipy.linalg.eigh(k, m)
+    w = np.sqrt(w2)
+    f, zeta, shapes = damped_modes(m, k, alpha * m + beta * k)
+    np.testing.assert_allclose(f, w / (2 * np.pi), rtol=1e-10)
+    np.testing.assert_allclose(zeta, alpha / (2 * w) + beta * w / 2, rtol=1e-10)
+    for i in range(3):  # the real shapes are the undamped ones (up to scale)
+        a, b = shapes[:, i], phi[:, i]
+        assert abs(a @ b) ** 2 / ((a @ a) * (b @ b)) == pytest.approx(1.0, abs=1e-10)
+    # an overdamped dof is no mode: a fourth mass on a dashpot only gives a real eigenvalue
+    m4, k4, c4 = np.diag([2.0, 1.0, 0.5, 0.1]), np.zeros((4, 4)), np.zeros((4, 4))
+    k4[:3, :3], c4[:3, :3] = k, alpha * m + beta * k
+    k4[2, 2] += 1e3
+    k4[2, 3] = k4[3, 2] = -1e3
+    k4[3, 3] = 1e3
+    c4[3, 3] = 1e3
+    assert damped_modes(m4, k4, c4)[0].size == 3
+
+
+def test_every_listed_mode_is_an_eigenvalue_of_the_rolling_truck():
+    """Each listed frequency and damping ratio is one eigenvalue λ = ω_n (−ζ + i √(1−ζ²)) of the truck's
+    own quadratic pencil λ²M + λC + K (smallest singular value ~0): no frequency borrows another
+    mode's ratio (the listing once gave 10.23/10.32/10.48 Hz one ratio, 0.2481).  And in the ISO 2631
+    band no mode of the rolling realistic truck is below 1 % damping without its physical reason."""
+    from truckride.truck.equilibrium import static_truck
+    from truckride.truck.linearize import damping_matrix, mass_matrix, stiffness_matrix
+
+    V = 60 / 3.6
+    modes = truck_modes(P, f_max=80.0, speed=V)
+    ts, m, d, free = static_truck(P, None, speed=V)
+    M = mass_matrix(m, d)[np.ix_(free, free)]
+    K, C = stiffness_matrix(m, d, free), damping_matrix(m, d, free)
+    for md in modes:
+        wn, z = 2 * np.pi * md.frequency, md.damping_ratio
+        lam = wn * (-z + 1j * np.sqrt(1 - z * z))
+        sv = np.linalg.svd(lam * lam * M + lam * C + K, compute_uv=False)
+        assert sv[-1] / sv[0] < 1e-9, (md.frequency, z)
+    zs = [round(md.damping_ratio, 6) for md in modes]
+    assert len(set(zs)) == len(zs)
+    for md in modes:
+        if 0.5 <= md.frequency <= 80.0 and md.damping_ratio < 0.01:
+            assert md.reason, (md.frequency, md.label, md.damping_ratio)
+    rear = [md for md in modes if md.label == "axle rear"]
+    assert min(md.damping_ratio for md in rear) > 0.05  # the driven axle's wind-up, damped by its slip

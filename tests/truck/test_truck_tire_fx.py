@@ -4,8 +4,9 @@ Reference: the road's normal force on a slope s has the fore-aft component F_x =
 order in s); with the static load F_z0 the force is a column of the tire schedule, so every engine
 steps it open-loop and they agree bit for bit.  Physics checks: zero on a flat road (the model
 then equals the one without the forces, bit for bit); on a sine road F_x(t) = −F_z0 z'(x_hub(t))
-exactly (the actuator's force is its control); and the forces, applied a loaded radius under the
-hub, excite the SAE leaf's axle wind-up mode, which the vertical road input alone barely does.
+exactly (the actuator's force is its control).  The force is the normal force on the effective
+slope, so it acts through the hub; a driven axle's longitudinal slip force acts at the contact
+point and damps the SAE leaf's axle wind-up (closed form below).
 """
 
 import numpy as np
@@ -69,20 +70,65 @@ def test_engines_agree_with_the_longitudinal_forces():
     np.testing.assert_array_equal(a.sensordata, b.sensordata)
 
 
-def test_longitudinal_forces_excite_the_axle_windup():
-    """Class C at 60 km/h: the rear axle's wind-up angle r.m.s. grows by orders of magnitude with the
-    forces (the lightly damped 22.8/24 Hz wind-up modes in resonance; measured 5e-5 → 1.4e-2 rad with
-    the point follower, 4e-5 → 9e-3 rad with the radial tire's effective slope; asserted > 2x)."""
-    road = to_heightfield(generate_road("C", length=V * 3 + 20, dx=0.05, seed=2), cell_y=0.25)
-    out = {}
-    for on in (False, True):
-        s = TruckSetup(P, road, speed=V, duration=2.5, options=BuildOptions(tire_fx=on))
-        dof = int(s.model.joint("axle_rear_windup").qposadr[0])
-        s.trace_rate = None
-        run_loop(s, trace_rate=1000.0)
-        q = s.qpos_trace[500:, dof]
-        out[on] = float(np.std(q - q.mean()))
-    assert out[True] > 2.0 * out[False], out
+def test_slope_force_acts_through_the_hub_and_the_slip_force_at_the_contact():
+    """The normal force of a round tire on the effective slope passes through the wheel centre: the
+    ``_fx`` motors sit on the hubs and put no moment on an axle's wind-up hinge (at the axle centre);
+    a driven axle's slip springs (``_fxs``) act a loaded radius under the hub and wind it up by F R."""
+    import mujoco
+
+    R = load_params("realistic").with_tire_envelope("point")
+    s = TruckSetup(R, None, speed=V, duration=0.5, options=FX)
+    m, d = s.model, s.data
+    s.reset()
+    w = {a: int(m.joint(f"axle_{a}_windup").dofadr[0]) for a in ("front", "rear")}
+    d.ctrl[s.fx_act] = 1000.0
+    mujoco.mj_forward(m, d)
+    base = d.qfrc_actuator.copy()
+    d.ctrl[s.fx_act] = 0.0
+    mujoco.mj_forward(m, d)
+    dq = base - d.qfrc_actuator
+    assert abs(dq[w["front"]]) < 1e-6 and abs(dq[w["rear"]]) < 1e-6
+    # the slip springs: only on the driven rear axle, their moment on its wind-up = F_x · R
+    assert [m.actuator(int(a)).name for a in s.slip_act] == ["tire_rear_L_fxs", "tire_rear_R_fxs"]
+    jac = np.zeros((3, m.nv))
+    site = m.site("axle_rear_L_contact").id
+    mujoco.mj_jacSite(m, d, jac, None, site)
+    arm = jac[0, w["rear"]]  # ∂x_contact/∂θ = ŷ × (−R ẑ) · x̂ = −R: the contact a loaded radius under the hinge
+    assert arm == pytest.approx(-R.axles[1].tire.radius, rel=1e-4)  # (the static pitch tilts it by ~1e-5)
+
+
+def test_slip_damps_the_rear_windup_as_its_closed_form():
+    """Wind-up of the driven rear axle rolling at 60 km/h, against one degree of freedom: the axle's
+    pitch inertia I = m_u (0.15 m)² on the leaves' wind-up rate k_w = 2 k_v (L/2)², and per side the
+    tires' carcass spring (k_x + c_x s) in series with the slip damper C_κ/V, both at the lever R
+    (:func:`~truckride.truck.subsystems.tires.add_tire_slip`, eq. 1)::
+
+        I s² + k_w + 2 R² (k_x + c_x s)(C_κ/V) s / (k_x + c_x s + (C_κ/V) s) = 0
+
+    The root near the wind-up gives f_n = |s|/2π = 36.0 Hz, ζ = 0.158; the MuJoCo truck's rear
+    wind-up mode (frame, axle heave and roll coupled in) is within 2 % in frequency and 10 % in ζ
+    (measured 35.94 Hz, 0.1585).  Without the slip (standing tires, ``speed`` None) it was the
+    undamped 24 Hz mode that made the frame's response wander with the drive's length."""
+    from truckride.truck.leaf_sae import windup_rate
+    from truckride.truck.modes import truck_modes
+
+    R = load_params("realistic")
+    a = R.axles[1]
+    assert a.driven
+    t = a.tire
+    n = t.count_per_side
+    I, kw = a.unsprung_mass * 0.15**2, windup_rate(a.suspension.spring_rate_per_side, a.suspension.leaf_length)
+    kx, cx, cs, r = t.longitudinal_stiffness * n, t.longitudinal_damping * n, t.longitudinal_slip_stiffness * n / V, t.radius
+    # I s² (k + c s + C s) + k_w (k + c s + C s) + 2 r² (k + c s) C s = 0, a cubic in s
+    poly = (np.polymul([I, 0.0, kw], [cx + cs, kx]) + np.polyadd(np.zeros(4), 2 * r**2 * cs * np.array([0.0, cx, kx, 0.0])))
+    roots = np.roots(poly)
+    s0 = max((z for z in roots if z.imag > 1.0), key=lambda z: z.imag)
+    f_ref, z_ref = abs(s0) / (2 * np.pi), -s0.real / abs(s0)
+    modes = [md for md in truck_modes(R, f_max=80.0, speed=V) if md.label == "axle rear"]
+    got = min(modes, key=lambda md: abs(md.frequency - f_ref))
+    assert got.frequency == pytest.approx(f_ref, rel=0.02)
+    assert got.damping_ratio == pytest.approx(z_ref, rel=0.10)
+    assert got.damping_ratio > 0.05
 
 
 def test_tire_fx_must_be_a_bool():

@@ -16,6 +16,7 @@ from truckride.comfort import rms, weight
 from truckride.params import GRAVITY, load_params
 from truckride.terrain import RoadProfile, to_heightfield
 from truckride.truck.builder import build_truck_spec
+from truckride.truck.options import BuildOptions
 from truckride.truck.road import HFieldSampler
 from truckride.truck.simulate import TruckSimulation
 
@@ -228,7 +229,10 @@ def test_radial_spring_tire_agrees_on_long_waves_and_bridges_a_cleat():
     hf = to_heightfield(generate_road("C", length=V * T + 20, dx=0.05, seed=3), cell_y=0.25)
     aw = {}
     for tm in ("point", "radial"):
-        s = TruckSimulation(p, hf, speed=V, duration=T, tire_model=tm).run(leaf_forces=False).after(1.0)
+        # like for like: the enveloping tire would bring the longitudinal forces by default, which move
+        # seat z by ~3 % themselves (point 0.653 / 0.634, radial 0.650 / 0.631 m/s^2 without / with)
+        s = TruckSimulation(p, hf, speed=V, duration=T, tire_model=tm,
+                            options=BuildOptions(tire_fx=False)).run(leaf_forces=False).after(1.0)
         aw[tm] = evaluate(s["seat_acc_z"], s.fs, axis="z", spectrum=False).a_w
     assert aw["radial"] == pytest.approx(aw["point"], rel=0.03)
     V, T = 30 / 3.6, 5.0

@@ -58,6 +58,11 @@ def run(args) -> dict:
     from truckride.modal.pitch_plane import build_pitch_plane
     from truckride.modal.response import axle_offsets, drive
     from truckride.modal.spectral import spectral_comfort
+    from truckride.range_checks import (
+        modal_range_outputs,
+        modal_range_warnings,
+        modal_spectral_warnings,
+    )
     from truckride.terrain import classify, generate_road, normalize_class, write_crg, write_csv
     from truckride.terrain.plot import plot_psd_classes
 
@@ -89,11 +94,12 @@ def run(args) -> dict:
     # Ride: exact-ZOH pitch-plane modal truck with the seated 7-DOF driver.
     segments = [f"{s}_acc" for s in model.meta["driver_segments"]]
     channels = ["seat_acc", *segments, "frame_seat_acc", "frame_mid_acc"]
-    sig = drive(model, road, args.speed, fs=500.0, outputs=channels).check_finite("modal drive")
+    range_outputs = modal_range_outputs(model)  # tire forces and deflections, for the range warnings
+    sig = drive(model, road, args.speed, fs=500.0, outputs=channels + range_outputs).check_finite("modal drive")
     tail = sig.after(run_in)
-    tail.to_csv(out / "signals.csv")
+    tail.select(channels).to_csv(out / "signals.csv")
     written.append(out / "signals.csv")
-    spec = spectral_comfort(model, args.speed, gd_n0=road.meta["gd_n0"], outputs=channels)
+    spec = spectral_comfort(model, args.speed, gd_n0=road.meta["gd_n0"], outputs=channels + range_outputs)
 
     reports = {c: evaluate(tail[c], tail.fs, axis="z") for c in channels}
     seat = reports["seat_acc"]
@@ -121,6 +127,7 @@ def run(args) -> dict:
                         "reduced_comfort_hours": r.reduced_comfort_hours}
                     for c, r in reports.items()},
         "seat_report": seat.to_dict(),
+        "warnings": modal_range_warnings(tail, model) + modal_spectral_warnings(spec, model),
         "files": sorted(p.name for p in written) + ["results.json", "manifest.json"],  # what this run wrote
     }
     write_json(out / "results.json", result)
@@ -136,6 +143,7 @@ def run(args) -> dict:
         f"  {'channel':<{w}} {'a_w':>8} {'spectral':>9} {'VDV':>8}  ISO 2631-1 comfort",
         *rows,
         "  (a_w [m/s^2] from the time history and from the road PSD; VDV [m/s^1.75])",
+        *(f"warning: {x}" for x in result["warnings"]),
         f"wrote {len(result['files'])} files to {out}/: {', '.join(result['files'])}",
     ])
     emit(args, result, text)

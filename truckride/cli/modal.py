@@ -58,6 +58,11 @@ def register(subparsers) -> None:
     m.add_argument("--mujoco", action="store_true",
                    help="also linearise the MuJoCo truck and print its modes beside the pitch-plane ones "
                    "(frequency error and MAC of each matched pair; 6 frame modes in the analytic model)")
+    m.add_argument("--speed", type=kmh, default=60 / 3.6, metavar="KMH",
+                   help="with --mujoco: the truck rolls at this speed [km/h] (default 60): the tires' contact "
+                   "patches slip against C/V, which damps the driven axles' wind-up; 0 = standing tires")
+    m.add_argument("--f-max", type=float, default=80.0, metavar="HZ",
+                   help="with --mujoco: list the MuJoCo modes up to this frequency [Hz] (default 80, the ISO 2631 band)")
     add_output_flags(m, plot=False)
     m.set_defaults(func=run_modes)
 
@@ -123,22 +128,31 @@ def run_modes(args) -> dict:
     if getattr(args, "mujoco", False):
         from truckride.truck.modes import compare_with_pitch_plane, truck_modes
 
-        f_max = 30.0
-        tm = truck_modes(p, f_max=f_max)
-        pairs = compare_with_pitch_plane(p, f_max=f_max)
+        f_max = float(args.f_max)
+        if not (0.0 < f_max <= 1000.0):
+            raise InputError(f"--f-max {args.f_max!r} Hz is not allowed; give 0 < f_max <= 1000")
+        if not (0.0 <= args.speed <= 50.0):
+            raise InputError(f"--speed {args.speed * 3.6:g} km/h is not allowed; give 0 to 180 km/h")
+        speed = args.speed if args.speed > 0 else None
+        tm = truck_modes(p, f_max=f_max, speed=speed)
+        pairs = compare_with_pitch_plane(p, f_max=min(f_max, 30.0))
+        result["mujoco_speed_kmh"] = round(args.speed * 3.6, 6)
         result["mujoco_modes"] = [{"frequency_hz": round(md.frequency, 6), "damping_ratio": round(md.damping_ratio, 6),
                                    "label": md.label, "share": round(md.share, 6),
+                                   **({"low_damping_reason": md.reason} if md.reason else {}),
                                    "kinetic_energy_shares": {k: round(v, 6) for k, v in md.shares.items()},
                                    "body_kinetic_energy_shares": {k: round(v, 6) for k, v in md.body_shares.items()}}
                                   for md in tm]
         result["mujoco_vs_pitch_plane"] = [pr.to_dict() for pr in pairs]
-        lines += ["", f"MuJoCo truck modes below {f_max:g} Hz (linearised at static equilibrium), labelled by "
-                  "kinetic-energy share (the chassis split into rigid body, frame bending and torsion):",
+        rolling = f"rolling at {args.speed * 3.6:g} km/h" if speed else "standing tires"
+        lines += ["", f"MuJoCo truck modes below {f_max:g} Hz (damped, linearised at static equilibrium, {rolling}), "
+                  "labelled by kinetic-energy share (the chassis split into rigid body, frame bending and torsion):",
                   f"  {'f [Hz]':>8} {'zeta':>6}  label (share); next"]
         for md in tm:
             nxt = sorted(((v, k) for k, v in md.shares.items() if k != md.label), reverse=True)[:1]
             tail = f"; {nxt[0][1]} {100 * nxt[0][0]:.0f} %" if nxt else ""
-            lines.append(f"  {md.frequency:8.3f} {md.damping_ratio:6.3f}  {md.label} ({100 * md.share:.0f} %){tail}")
+            why = f"  [zeta < 1 %: {md.reason}]" if md.reason else ""
+            lines.append(f"  {md.frequency:8.3f} {md.damping_ratio:6.3f}  {md.label} ({100 * md.share:.0f} %){tail}{why}")
         lines += ["", "MuJoCo truck vs pitch-plane model (6 frame modes), paired by MAC in shared vertical "
                   "coordinates and by label (* = labels differ):",
                   f"  {'analytic [Hz]':>13} {'MuJoCo [Hz]':>11} {'error':>7} {'MAC':>6}  analytic DOF (group) / "
@@ -166,6 +180,12 @@ def run_drive(args) -> dict:
     from truckride.modal.pitch_plane import build_pitch_plane
     from truckride.modal.response import axle_offsets, drive
     from truckride.modal.spectral import spectral_comfort
+    from truckride.range_checks import (
+        modal_range_outputs,
+        modal_range_warnings,
+        modal_spectral_range,
+        modal_spectral_warnings,
+    )
     from truckride.terrain import generate_road
 
     p = vehicle_params(args.params)
@@ -184,7 +204,8 @@ def run_drive(args) -> dict:
         channels.append("cab_floor_acc")
     sig = drive(model, road, args.speed, fs=args.fs)
     tail = sig.after(args.run_in)
-    spec = spectral_comfort(model, args.speed, road_class=args.road, outputs=channels)
+    range_outputs = modal_range_outputs(model)  # tire forces and deflections, for the range warnings
+    spec = spectral_comfort(model, args.speed, road_class=args.road, outputs=channels + range_outputs)
     rows, result = [], {"params": p.name, "road": args.road, "speed_kmh": round(args.speed * 3.6, 3),
                         "seed": args.seed, "length_m": args.length, "duration_s": float(tail.t[-1] - tail.t[0]),
                         "channels": {}}
@@ -195,12 +216,16 @@ def run_drive(args) -> dict:
                                  "difference_percent": 100 * (a_t / a_s - 1)}
         rows.append(f"  {c:<22} {a_t:9.3f} {a_s:9.3f} {100 * (a_t / a_s - 1):+7.1f}  {rep.vdv:8.3f}  "
                     f"{', '.join(rep.comfort_categories)}")
+    # range warnings: the evaluated record's samples, then the Gaussian probabilities of the spectral path
+    result["warnings"] = modal_range_warnings(tail, model) + modal_spectral_warnings(spec, model)
+    result["spectral_range"] = modal_spectral_range(spec, model)
     text = "\n".join([
         f"pitch-plane modal truck '{p.name}' on ISO 8608 class {args.road} (seed {args.seed}), "
         f"{args.speed * 3.6:g} km/h, {result['duration_s']:.0f} s after {args.run_in:g} s run-in, Wk (vertical)",
         f"  {'channel':<22} {'a_w time':>9} {'spectral':>9} {'diff %':>7}  {'VDV':>8}  ISO 2631-1 comfort",
         *rows,
         "  (a_w in m/s^2, VDV in m/s^1.75; spectral = from the road PSD with the wheelbase delay, no simulation)",
+        *(f"warning: {w}" for w in result["warnings"]),
     ])
     if args.plot:
         import matplotlib
@@ -242,7 +267,7 @@ def run_sine(args) -> dict:
     if args.plot:
         plot_sine_study(r, args.plot)
     result = {k: r[k] for k in ("inputs", "amplitude", "frf_amplitude", "reduction_percent", "frf_reduction_percent",
-                                "sweep_max_reduction", "thesis_claim")}
+                                "sweep_max_reduction", "thesis_claim", "warnings")}
     inp = r["inputs"]
     lines = [f"thesis ch. 2 sine study, params {inp['params']}: A = {inp['amplitude_m']} m, "
              f"omega = {inp['omega_rad_s']:g} rad/s ({inp['frequency_hz']:.2f} Hz), {inp['speed_m_s'] * 3.6:g} km/h",
@@ -255,5 +280,6 @@ def run_sine(args) -> dict:
     for n in ("frame_cg_acc", "frame_pitch_acc"):
         m = r["sweep_max_reduction"][n]
         lines.append(f"  largest reduction of {n} over the 0.3-100 Hz sweep: {m['percent']:.1f} % at {m['frequency_hz']:.2f} Hz")
+    lines += [f"warning: {w}" for w in result["warnings"]]
     emit(args, result, "\n".join(lines))
     return result

@@ -81,8 +81,11 @@ def run(args) -> dict:
     out = {"meta": res["meta"], "ranking": res["ranking"], "metrics": res["metrics"],
            "controllers": {n: get_controller(n, qc).describe() for n in names},
            "transmissibility": {n: {k: [float(x) for x in v] for k, v in tr.items()}
-                                for n, tr in res["transmissibility"].items()}}
+                                for n, tr in res["transmissibility"].items()},
+           "warnings": [f"{n}: {w}" for n in names for w in res["warnings"][n]]}
     text = ranking_table(res)
+    if out["warnings"]:
+        text += "\n" + "\n".join(f"warning: {w}" for w in out["warnings"])
     if args.plot:
         plot_study(res, args.plot)
         text += f"\nplot written to {args.plot}"

@@ -90,6 +90,11 @@ def run(args) -> dict:
         if bar is not None:
             bar.close()
     result = study.to_dict()
+    from truckride.range_checks import rig_warnings_from_stats
+
+    # tire off the cam per run; the damper stroke is not checked: the rig's parameters give none
+    result["warnings"] = [f"{r.frequency_hz:g} Hz, {r.current_a:g} A: {w}" for r in study.runs.values()
+                          for w in rig_warnings_from_stats(r.contact_loss, r.damper_travel)]
     lines = [f"rig '{p.name}': leaf rate {p.suspension_rate / 1e3:.1f} kN/m, friction ±{p.leaf.friction_force:g} N, "
              f"m_s {p.sprung_mass:g} kg, m_u {p.unsprung_mass:g} kg, cam {p.cam_shape} {1e3 * p.cam_lift:g} mm",
              f"{'f [Hz]':>7} {'I [A]':>6} {'PSD peak':>10} {'rms':>7} {'peak':>7} {'a_w':>7} {'lift-off':>8} {'travel':>7}",
@@ -101,6 +106,7 @@ def run(args) -> dict:
     for t in result["trend"]:
         lines.append(f"  {t['frequency_hz']:g} Hz: peak {t['peak_psd_change_pct']:+.0f} %, rms "
                      f"{t['rms_change_pct']:+.0f} %, largest peak at {t['current_of_largest_peak_a']:g} A")
+    lines += [f"warning: {w}" for w in result["warnings"]]
     if args.plot:
         plot_rig_psd(study, args.plot)
         result["plot"] = args.plot

@@ -81,8 +81,8 @@ class VectorRide:
         b.bind("time")[:] = 0.0
         self.batch = b
         self._ctrl, self._sd = b.bind("ctrl"), b.bind("sensordata")
-        # the lateral tires follow each truck's vertical loads every period (TruckSetup.lateral_step)
-        self._lat = (b.bind("actuator_force"), b.bind("actuator_length"), b.bind("qpos")) if s0.lateral else None
+        # the load-scaled tire springs follow each truck's vertical loads every period (TruckSetup.lateral_step)
+        self._lat = (b.bind("actuator_force"), b.bind("actuator_length"), b.bind("qpos")) if s0.load_scaled else None
         # Fancher leaves: each truck's friction after every physics step (TruckSetup.fancher_step)
         self._ten = b.bind("ten_length") if s0.fancher is not None else None
         for s in self.setups:

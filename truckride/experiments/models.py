@@ -241,10 +241,13 @@ def _quarter_car_evaluate(spec: dict, params, want_signals: bool):
     model = build_quarter_car(params)
     r = spectral_comfort(model, spec["speed"] * KMH, road_class=spec["road"],
                          outputs=["body_acc", "susp_defl", "tire_force"])
+    from truckride.range_checks import modal_spectral_warnings
+
     static = (params.sprung_mass + params.unsprung_mass) * GRAVITY
     m = {"body_a_w": r.a_w["body_acc"], "body_rms": r.rms["body_acc"], "susp_defl_rms": r.rms["susp_defl"],
          "tire_force_rms": r.rms["tire_force"], "tire_dlc": r.rms["tire_force"] / static}
-    return {k: float(v) for k, v in m.items()}, None
+    # the row carries the range warnings as a truck row does: Gaussian probabilities of the spectral response
+    return {**{k: float(v) for k, v in m.items()}, "warnings": modal_spectral_warnings(r, model)}, None
 
 
 def _rig_evaluate(spec: dict, params, want_signals: bool):
@@ -259,7 +262,11 @@ def _rig_evaluate(spec: dict, params, want_signals: bool):
     m = {"max_acc": rsm_response(sig, run_in_cycles=cycles / 2), "body_rms": float(np.sqrt(np.mean(ev["body_acc"] ** 2))),
          "travel_peak": float(np.max(np.abs(ev["susp_ext"] - np.mean(ev["susp_ext"])))),
          "contact_loss": float(np.mean(ev["contact"] < 0.5))}
-    return {k: float(v) for k, v in m.items()}, (sig if want_signals else None)
+    from truckride.range_checks import rig_range_warnings
+
+    # tire off the cam in the analysed half (the rig's parameters give no damper stroke to check)
+    return ({**{k: float(v) for k, v in m.items()}, "warnings": rig_range_warnings(ev)},
+            (sig if want_signals else None))
 
 
 def _truck_columns(params) -> list[str]:

@@ -27,6 +27,7 @@ import numpy as np
 from truckride._validate import positive
 from truckride.modal.pitch_plane import build_pitch_plane
 from truckride.modal.response import axle_offsets, simulate_zoh
+from truckride.range_checks import modal_range_outputs, modal_range_warnings
 
 __all__ = ["sine_inputs", "sine_study", "plot_sine_study"]
 
@@ -75,7 +76,9 @@ def sine_study(params="realistic", *, amplitude: float = 0.01, omega: float = 50
         same from the FRF, exact steady state), ``sweep`` (frequencies, amplitudes per case and the
         reduction in %), ``sweep_max_reduction`` {output: {percent, frequency_hz}} (where structural
         damping helps most: near the bending resonances),
-        ``signals`` {case: Signals} and the inputs used.
+        ``signals`` {case: Signals} (with the tire forces and suspension deflections),
+        ``warnings`` (:func:`truckride.range_checks.modal_range_warnings` of each case's whole
+        run, ``"<case>: "`` before each line; empty when both stayed in range) and the inputs used.
     """
     A = positive("amplitude", amplitude, "m")
     w = positive("omega", omega, "rad/s")
@@ -90,11 +93,13 @@ def sine_study(params="realistic", *, amplitude: float = 0.01, omega: float = 50
     f_sweep = np.geomspace(0.3, 100.0, 600) if f_sweep is None else np.asarray(f_sweep, float)
     out = {"inputs": {"amplitude_m": A, "omega_rad_s": w, "frequency_hz": w / (2 * np.pi), "speed_m_s": v,
                       "duration_s": T, "fs_hz": fs, "params": str(getattr(params, "name", params))},
-           "amplitude": {}, "frf_amplitude": {}, "sweep": {"f": f_sweep}, "signals": {}}
+           "amplitude": {}, "frf_amplitude": {}, "sweep": {"f": f_sweep}, "signals": {}, "warnings": []}
     for case, sd in (("undamped", False), ("damped", True)):
         m = build_pitch_plane(params, n_modes, structural_damping=sd, driver=True)
         U = sine_inputs(m, t, A, w, v)
-        sig = simulate_zoh(m, t, U, outputs=list(OUTPUTS), meta={"case": case})
+        sig = simulate_zoh(m, t, U, outputs=[*OUTPUTS, *modal_range_outputs(m)], meta={"case": case})
+        # the whole run: it starts from rest at static equilibrium and the sine is the study's input
+        out["warnings"] += [f"{case}: {x}" for x in modal_range_warnings(sig, m)]
         tail = sig.after(T - 5.0)
         out["amplitude"][case] = {n: float(0.5 * (tail[n].max() - tail[n].min())) for n in OUTPUTS}
         out["signals"][case] = sig

@@ -503,6 +503,18 @@ class TireParams:
         carcass spring (relaxation length σ = C_α / k_y; the patch model of
         :func:`truckride.truck.subsystems.tires.add_tire_lateral`).  None: the patch does not
         slip (a standing tire; also what the linearised modes always use).
+    longitudinal_stiffness : float or None
+        Longitudinal (carcass) rate of one tire between rim and contact patch [N/m], > 0.  With
+        ``longitudinal_slip_stiffness``, a tire on a driven axle (``AxleParams.driven``) rolls with
+        a longitudinal slip force (:func:`truckride.truck.subsystems.tires.add_tire_slip`).
+    longitudinal_damping : float
+        Longitudinal damping of one tire's carcass [N·s/m] (with ``longitudinal_stiffness``).
+    longitudinal_slip_stiffness : float or None
+        Longitudinal slip stiffness of one tire C_κ = ∂F_x/∂κ at κ = 0 [N] (N per unit slip ratio;
+        with ``longitudinal_stiffness``): the contact patch of a rolling tire slips fore-aft
+        against a damping C_κ / V in series with the carcass spring (relaxation length
+        σ_κ = C_κ / k_x; Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., §7.2).  None: no slip
+        force (a free-rolling wheel without spin inertia carries no tangential force anyway).
     envelope : {"point", "cam", "radial"}
         The road the tire follows (every axle of a set gives the same): ``point`` the road under
         the hub (the thesis's point follower); ``cam`` the effective road of Schmeitz's tandem
@@ -526,6 +538,9 @@ class TireParams:
     lateral_damping: float = 0.0
     cornering_stiffness: float | None = None
     friction: float = 0.8
+    longitudinal_stiffness: float | None = None
+    longitudinal_damping: float = 0.0
+    longitudinal_slip_stiffness: float | None = None
     envelope: str = "point"
     cam_half_length: float | None = None
     cam_half_height: float | None = None
@@ -560,6 +575,25 @@ class TireParams:
                                  "(a tire with lateral freedom)")
             _pos(self, "cornering_stiffness", unit="N/rad")
         object.__setattr__(self, "friction", in_range("friction", self.friction, 0.0, 2.0, "", closed=False))
+        if self.longitudinal_stiffness is not None:
+            _pos(self, "longitudinal_stiffness", unit="N/m")
+        _nonneg(self, "longitudinal_damping", unit="N s/m")
+        if self.longitudinal_damping > 0 and self.longitudinal_stiffness is None:
+            raise InputError(f"longitudinal_damping = {self.longitudinal_damping:g} N s/m needs a "
+                             "longitudinal_stiffness; allowed: 0 without it")
+        if self.longitudinal_slip_stiffness is not None:
+            if self.longitudinal_stiffness is None:
+                raise InputError(f"longitudinal_slip_stiffness = {self.longitudinal_slip_stiffness:g} N needs a "
+                                 "longitudinal_stiffness (the carcass spring in series with the slip)")
+            _pos(self, "longitudinal_slip_stiffness", unit="N")
+
+    @property
+    def longitudinal_relaxation_length(self) -> float | None:
+        """σ_κ = C_κ / k_x [m]: the distance rolled for the longitudinal slip force to build up
+        (None without a slip stiffness)."""
+        if self.longitudinal_slip_stiffness is None:
+            return None
+        return self.longitudinal_slip_stiffness / self.longitudinal_stiffness
 
     def tandem_cam(self, free_radius: float):
         """This tire's :class:`~truckride.terrain.envelope.TandemCam` at free radius ``free_radius``
@@ -622,12 +656,15 @@ class AxleParams:
         Without lateral freedom the lateral position is held at the root and the roll centre
         has no effect: the hinge stays at the axle centre.
     driven : bool
-        The axle drives its wheels (a differential, a driveline to the engine).  It decides where
-        the longitudinal tire force (``BuildOptions.tire_fx``) acts: a free-rolling axle's wheel
-        bearings pass no moment about the spin axis, so the force acts at the hub and the
-        contact force's moment spins the wheel, not the axle; a driven axle's driveline reacts
-        that moment on the axle housing (taken as locked: no driveline compliance), so the force
-        acts at the contact point and winds the axle up by F_x · R.  Default False.
+        The axle drives its wheels (a differential, a driveline to the engine), taken as locked:
+        the wheels turn with the axle housing (no driveline compliance).  With the longitudinal
+        tire forces (``BuildOptions.tire_fx``) and the tire's ``longitudinal_slip_stiffness``, its
+        tires then carry a longitudinal slip force at the contact point, which winds the axle up
+        by F_x · R and damps its wind-up (:func:`truckride.truck.subsystems.tires.add_tire_slip`).
+        A free-rolling axle's wheels spin freely (bearings, no spin inertia modelled): they carry
+        no tangential force.  The road's normal force on the effective slope acts through the
+        wheel centre on either kind (a round tire: the normal passes through the hub).
+        Default False.
     """
 
     name: str
@@ -1009,10 +1046,20 @@ class VehicleParams:
         return self.replace(axles=tuple(dataclasses.replace(a, suspension=dataclasses.replace(
             a.suspension, friction_model=model)) for a in self.axles))
 
+    def without_longitudinal_slip(self) -> VehicleParams:
+        """The same truck with no longitudinal slip force on its tires (``longitudinal_slip_stiffness``
+        None): the road's slope force alone, open-loop (the modal cross-checks' and the open-loop
+        engines' truck)."""
+        import dataclasses
+
+        return self.replace(axles=tuple(dataclasses.replace(a, tire=dataclasses.replace(
+            a.tire, longitudinal_slip_stiffness=None)) for a in self.axles))
+
     def open_loop(self) -> VehicleParams:
         """The same truck in the form the open-loop engines (rollout, the batch rollout) step: no
-        lateral freedom (:meth:`without_lateral`) and Coulomb leaves (:meth:`with_leaf_friction`)."""
-        return self.without_lateral().with_leaf_friction("coulomb")
+        lateral freedom (:meth:`without_lateral`), no longitudinal slip
+        (:meth:`without_longitudinal_slip`) and Coulomb leaves (:meth:`with_leaf_friction`)."""
+        return self.without_lateral().without_longitudinal_slip().with_leaf_friction("coulomb")
 
     def with_welded_body(self, name: str = "payload") -> VehicleParams:
         """The same truck with its cargo body (if any) welded to the frame instead of on mounts.

@@ -99,7 +99,9 @@ class MujocoQuarterCar:
         -------
         QuarterCarRun
             The channels of :func:`truckride.studies.quarter_car.simulate`, one case, recorded
-            once per control period.
+            once per control period; ``meta["warnings"]`` the range warnings of the run
+            (:func:`truckride.range_checks.quarter_car_range_warnings`: negative tire force,
+            travel beyond the default clearances).
         """
         import mujoco
 
@@ -151,4 +153,9 @@ class MujocoQuarterCar:
         t = np.arange(nrec) * nsub * h
         info = {"model": "MuJoCo quarter car (quarter_car.xml)", "controller": ctrl.name, "timestep": h,
                 "control_rate": control_rate, **(meta or {})}
-        return QuarterCarRun(t, out, info)
+        run = QuarterCarRun(t, out, info)
+        from truckride.range_checks import quarter_car_range_warnings
+
+        # the linear tire may pull, as the analytic one: the same range warnings (whole run, from rest)
+        info["warnings"] = quarter_car_range_warnings(run.signals(0), p)
+        return run

@@ -27,13 +27,18 @@ Topology (a kinematic tree; parents first)::
       │               carry the leaf rate, damper and inter-leaf friction between the axle seat
       │               and the frame at the leaf's eye and shackle; tire_<name>_{L,R}
       │               road-follower actuators on the hub sites (and, with tire_fx,
-      │               tire_<name>_{L,R}_fx motors on contact sites a loaded radius below)
+      │               tire_<name>_{L,R}_fx motors on the hubs: the normal force on the
+      │               effective slope)
       └ cab           joints cab_z, cab_pitch, cab_roll on the segment holding the mounts'
         │             centre (a pivot cab: on its pivot line); cab_mount_{front,rear}_{L,R}
         │             fixed tendons (pivot: cab_pivot and cab_mount_rear_{L,R}); with an
         │             anti-roll bar (pivot, four_point_arb) cab_arb_front
         └ seat → seat_cushion  (slide joints with the seat suspension and cushion; friction
                                 loss on seat_z, end-stop tendons stop_seat_*)
+    rolling_frame   (rolling, with tire_fx and a driven axle) slide rolling_frame_x at the set
+    │               speed: the road's frame for the longitudinal slip
+    └ tire_slip_<axle>_<side>  slide tire_slip_<axle>_<side>_x, damping C_κ/V: the driven tires'
+                    contact patches; tire_<axle>_<side>_fxs carcass springs from the contact sites
 
 Each fixed tendon is a relative vertical displacement, e.g.
 ``leaf_front_L = axle_front_z + (s/2)·axle_front_roll − ½(Δz_eye + Δz_shackle)`` (axle seat up
@@ -65,7 +70,7 @@ from truckride.truck.subsystems.seat import build_seat
 from truckride.truck.subsystems.sensors import add_sensors
 from truckride.truck.subsystems.statics import static_axle_loads, total_mass
 from truckride.truck.subsystems.stops import add_leaf_stops, add_seat_stops
-from truckride.truck.subsystems.tires import TIRE_FORCE_MAX, add_tire, add_tire_fx, add_tire_lateral
+from truckride.truck.subsystems.tires import TIRE_FORCE_MAX, add_tire, add_tire_fx, add_tire_lateral, add_tire_slip
 
 __all__ = ["SIDES", "TIRE_FORCE_MAX", "TruckSpec", "build_truck_spec", "static_axle_loads", "corner_names"]
 
@@ -156,8 +161,10 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
         Seat the 7-DOF driver (needs :mod:`truckride.driver`).
     speed : float, optional
         Forward speed of the drive [m/s]: with lateral freedom and the tires' cornering stiffness,
-        their contact patches slip against C_α / V (:func:`~truckride.truck.subsystems.tires.add_tire_lateral`);
-        None (the linearised modes, the static truck): standing tires.
+        their contact patches slip against C_α / V (:func:`~truckride.truck.subsystems.tires.add_tire_lateral`),
+        and with ``tire_fx`` a driven axle's tires slip fore-aft against C_κ / V
+        (:func:`~truckride.truck.subsystems.tires.add_tire_slip`); None (the static truck): standing
+        tires, no longitudinal slip.
 
     Returns
     -------
@@ -224,7 +231,13 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
         for ab in axle_builds:
             for side, sg in SIDES:
                 add_tire_lateral(spec, ab, side, sg, speed=speed, x_world=x_start - ab.params.x)
-    add_sensors(spec, sites, corners, sae_corners=leaf_joints, axles=[a.name for a in params.axles])
+    if speed is not None and tire_fx_on(opt.tire_fx, p.tire_envelope):
+        # the driven axles' longitudinal slip (after the lateral tires: earlier ids unchanged)
+        for ab in axle_builds:
+            for side, sg in SIDES:
+                add_tire_slip(spec, ab, side, sg, speed=speed, x_world=x_start - ab.params.x)
+    add_sensors(spec, sites, corners, sae_corners=leaf_joints, axles=[a.name for a in params.axles],
+                energy=speed is not None and opt.energy)  # a rolling truck: the energy audit's sensors (truckride.truck.energy)
     if road is not None:
         from truckride.truck.road import add_heightfield
 

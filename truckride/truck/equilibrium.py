@@ -75,8 +75,12 @@ def solve_equilibrium(m, d, free_dofs, update_ctrl=None, *, tol: float = 1e-3, m
     )
 
 
-def static_truck(params, options=None):
+def static_truck(params, options=None, *, speed: float | None = None):
     """The truck built for ``params`` at static equilibrium on a flat road at rest.
+
+    ``speed`` [m/s]: built rolling at that speed (its contact patches slip against C/V:
+    :func:`truckride.truck.builder.build_truck_spec`), ``truck_x`` and the rolling frame moving at
+    it; the statics are the same.
 
     Returns
     -------
@@ -84,18 +88,21 @@ def static_truck(params, options=None):
     m, d : mujoco.MjModel, mujoco.MjData
         Compiled model and its data at equilibrium.
     free : ndarray
-        Every dof but ``truck_x``.
+        Every dof but ``truck_x`` and the rolling frame's ``rolling_frame_x``.
     """
     import mujoco
 
     from truckride.truck.builder import build_truck_spec
     from truckride.truck.tires import RoadFollower
 
-    ts = build_truck_spec(params, options)
+    ts = build_truck_spec(params, options, speed=speed)
     m = ts.compile()
     d = mujoco.MjData(m)
     rf = RoadFollower(m, ts.corners, ts.tire_free_radius)
-    xdof = int(m.joint("truck_x").dofadr[0])
-    free = np.array([i for i in range(m.nv) if i != xdof])
+    held = [int(m.joint(j).dofadr[0]) for j in ("truck_x", "rolling_frame_x")
+            if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0]
+    if speed is not None:
+        d.qvel[held] = float(speed)
+    free = np.array([i for i in range(m.nv) if i not in held])
     solve_equilibrium(m, d, free, rf.update)
     return ts, m, d, free

@@ -9,6 +9,10 @@ the C rollout without) and consumes each chunk of :data:`CHUNK_PERIODS` instants
   the body segments' and frame stations' z into another;
 * tire forces into running sums (dynamic load coefficient σ_F / F̄, lift-off share F ≤ 0) and
   the suspension travel into its running peak, all after the run-in;
+* every acceleration channel (unweighted) into 10-s window mean squares and window periodograms
+  (:class:`~truckride.comfort.stationarity.WindowStats`, at most one window held per channel),
+  from which the non-stationary-response warning is judged exactly as for an in-memory drive
+  (:func:`truckride.range_checks.acc_stationarity`);
 * optionally every channel, as means over blocks of 1/``record_rate`` s (a boxcar that sets the
   written rate; a user who wants the full rate asks for a divisor of the control rate), into an
   ``.npy`` file written in place through a memory map and renamed into its name at the end
@@ -60,6 +64,10 @@ class StreamedDrive:
         Control instants simulated.
     engine : str
     files : list of str
+    energy : dict or None
+        The run's energy balance (:class:`truckride.truck.energy.EnergyAudit`).
+    stationarity : dict of str -> StationarityResult
+        Per acceleration channel (empty for fewer than 6 windows after the run-in).
     """
 
     seat: tuple
@@ -71,6 +79,8 @@ class StreamedDrive:
     engine: str
     files: list = field(default_factory=list)
     warnings: list = field(default_factory=list)
+    stationarity: dict = field(default_factory=dict)
+    energy: dict | None = None
 
 
 class _Writer:
@@ -152,6 +162,11 @@ def drive_streamed(sim, plugin=None, *, run_in: float, segments=(), record: Path
     seat_clr = sim.params.seat.clearance
     acc.update(seat_bot=0, seat_top=0, seat_down=-np.inf, seat_up=-np.inf)
     names = channel_names(sim)
+    from truckride.comfort.stationarity import WINDOW_S, WindowStats
+    from truckride.range_checks import _ACC, STATIONARITY_ALPHA, STATIONARITY_MIN_WINDOWS
+
+    acc_names = [c for c in names if _ACC.search(c)]
+    windows = WindowStats(fs, len(acc_names), WINDOW_S)  # fed after the run-in, as the sums below
     writer = _Writer(record, names, fs, record_rate, n + 1) if record is not None else None
     bar = None
     if progress:
@@ -159,6 +174,9 @@ def drive_streamed(sim, plugin=None, *, run_in: float, segments=(), record: Path
 
         bar = tqdm(total=round(sim.duration), unit="s sim", desc="drive", leave=False)
     state = {"engine": None, "pending": None}  # the engine that ran; a lone row waiting for the next chunk
+    from truckride.truck.energy import EnergyAudit
+
+    audit = EnergyAudit(sim)  # the run's energy balance, chunk by chunk
 
     def on_chunk(k0, rec):
         if state["pending"] is not None:  # the equilibrium row arrives alone: judge it with the next chunk
@@ -167,7 +185,8 @@ def drive_streamed(sim, plugin=None, *, run_in: float, segments=(), record: Path
         if rec.sensordata.shape[0] < 2:
             state["pending"] = rec
             return
-        sig = to_signals(sim, rec)
+        sig = to_signals(sim, rec, energy=False)
+        audit.add(k0, rec)
         state["engine"] = rec.engine
         seat.update(np.column_stack([sig["seat_acc_x"], sig["seat_acc_y"], sig["seat_acc_z"]]))
         if seg_sc is not None:
@@ -190,6 +209,7 @@ def drive_streamed(sim, plugin=None, *, run_in: float, segments=(), record: Path
             acc["seat_top"] += int((st > seat_clr).sum())
             acc["seat_down"] = max(acc["seat_down"], float(-st.min()))
             acc["seat_up"] = max(acc["seat_up"], float(st.max()))
+            windows.update(np.column_stack([sig[c][lo:] for c in acc_names]))
         if writer is not None:
             writer.add(np.column_stack([sig[c] for c in names if c in sig.channels]))
         if bar is not None:
@@ -227,10 +247,15 @@ def drive_streamed(sim, plugin=None, *, run_in: float, segments=(), record: Path
     lift = {c: float(v / acc["n"]) for c, v in zip(corners, acc["lift"], strict=True)}
     travel = {c: (float(acc["bump"][i] / acc["n"]), float(acc["reb"][i] / acc["n"]), float(acc["comp"][i]),
                   float(acc["ext"][i])) for i, c in enumerate(corners)}
+    stat = {}
+    if windows.n_windows >= STATIONARITY_MIN_WINDOWS:
+        stat = dict(zip(acc_names, windows.result(alpha=STATIONARITY_ALPHA / len(acc_names)), strict=True))
     return StreamedDrive(
         seat=seat.result(), segments=dict(zip(segs, seg_res, strict=True)),
         tire_dlc={c: float(s / m) for c, s, m in zip(corners, std, mean, strict=True)},
         tire_liftoff=lift, travel_peak={c: float(v) for c, v in zip(corners, acc["travel"], strict=True)},
-        periods=n, engine=state["engine"], files=files, warnings=truck_warnings_from_stats(
+        periods=n, engine=state["engine"], files=files, stationarity=stat, energy=audit.result(),
+        warnings=truck_warnings_from_stats(
             lift, travel, sim.params,
-            seat=(acc["seat_bot"] / acc["n"], acc["seat_top"] / acc["n"], acc["seat_down"], acc["seat_up"])))
+            seat=(acc["seat_bot"] / acc["n"], acc["seat_top"] / acc["n"], acc["seat_down"], acc["seat_up"]),
+            stationarity=stat))

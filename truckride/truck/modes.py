@@ -29,8 +29,18 @@ Motion groups — the labels (:data:`LABELS`)
     rocking and bounce on the mounts) and the frame's shared by bending and torsion in the ratio
     of the dof split.  Both splits are kept (:class:`TruckMode` ``shares``, ``body_shares``).
 
-Damping ratios come from the damped state-space eigenvalues nearest each undamped frequency
-(approximate where two modes are close).
+Damped modes
+    The modes listed are the damped system's own (:func:`damped_modes`): the eigenpairs of the
+    first-order form of ``M q̈ + C q̇ + K q = 0`` (``K = −∂f/∂q``, ``C = −∂f/∂q̇`` of
+    :mod:`truckride.truck.linearize`), each complex pair λ, λ̄ one mode with natural frequency
+    |λ|/2π and damping ratio ζ = −Re λ / |λ|, labelled by the kinetic energy of its own shape
+    (the displacement part, rotated to its largest real part).  Every frequency thus carries
+    its own damping ratio — pairing undamped frequencies with the nearest damped eigenvalue, as
+    before, gave close modes one shared ratio and missed modes that damping moves (a tire's
+    slip spring in series with its slip damping).  Overdamped (real) eigenvalues — the contact
+    patches' relaxation — are not modes and are left out.  At a driving speed
+    (``truck_modes(speed=…)``) the tires roll: the lateral and longitudinal contact patches slip
+    against C/V (:mod:`truckride.truck.subsystems.tires`), which is what damps the axle wind-up.
 """
 
 from __future__ import annotations
@@ -39,7 +49,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["TruckMode", "truck_modes", "dof_group", "body_group", "out_of_plane", "EnergySplit", "ModePair",
+__all__ = ["TruckMode", "truck_modes", "damped_modes", "low_damping_reason", "dof_group", "body_group", "out_of_plane", "EnergySplit", "ModePair",
            "compare_with_pitch_plane", "analytic_group", "FRAME_POINTS", "LABELS"]
 
 FRAME_POINTS = 9  #: frame stations (ends included, equally spaced) in the shared MAC coordinates
@@ -62,6 +72,8 @@ class TruckMode:
     share: float
     shares: dict = field(default_factory=dict)
     body_shares: dict = field(default_factory=dict)
+    #: why a mode below 1 % damping is physical (:func:`low_damping_reason`), or None
+    reason: str | None = None
 
 
 def _part_group(name: str) -> str:
@@ -212,41 +224,109 @@ class EnergySplit:
         return lab, s[lab], s, self.body_shares(v)
 
 
-def _static_truck(params, options):
+def _static_truck(params, options, speed=None):
     from truckride.truck.equilibrium import static_truck
 
-    return static_truck(params, options)
+    return static_truck(params, options, speed=speed)
 
 
-def truck_modes(params, options=None, f_max: float = 60.0) -> list[TruckMode]:
-    """Modes of the truck below ``f_max`` [Hz] (the driven ``truck_x`` held), labelled by kinetic energy."""
-    from truckride.truck.linearize import damping_matrix, normal_modes
+def damped_modes(M, K, C, *, tol: float = 1e-6):
+    """The damped modes of ``M q̈ + C q̇ + K q = 0``: one per complex eigenvalue pair of the
+    first-order form ``ẋ = A x``, ``A = [[0, I], [−M⁻¹K, −M⁻¹C]]``.
 
-    ts, m, d, free = _static_truck(params, options)
-    nm = normal_modes(m, d, free)
+    Parameters
+    ----------
+    M, K, C : ndarray, shape (n, n)
+        Mass [kg…], stiffness [N/m…] and damping [N·s/m…] matrices (K and C need not be symmetric).
+    tol : float
+        |Im λ| below which an eigenvalue counts as real (an overdamped relaxation, left out) [1/s].
+
+    Returns
+    -------
+    frequency : ndarray (k,)
+        Natural frequencies |λ| / 2π [Hz], ascending.
+    zeta : ndarray (k,)
+        Damping ratios −Re λ / |λ| [-].
+    shapes : ndarray (n, k)
+        Real mode shapes: the displacement part of each eigenvector, rotated so that its largest
+        entry is real, real part taken.
+
+    For proportional damping C = αM + βK the modes are the undamped ones with
+    ζ_i = α / (2 ω_i) + β ω_i / 2 (Rayleigh; tests check this).
+    """
+    M, K, C = (np.asarray(a, dtype=float) for a in (M, K, C))
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+    lam, vec = np.linalg.eig(A)
+    keep = np.imag(lam) > tol
+    lam, psi = lam[keep], vec[:n, keep]
+    wn = np.abs(lam)
+    order = np.argsort(wn)
+    lam, psi, wn = lam[order], psi[:, order], wn[order]
+    shapes = np.empty((n, lam.size))
+    for k in range(lam.size):
+        v = psi[:, k]
+        j = int(np.argmax(np.abs(v)))
+        shapes[:, k] = np.real(v * np.exp(-1j * np.angle(v[j])))
+    return wn / (2 * np.pi), -np.real(lam) / wn, shapes
+
+
+def low_damping_reason(params, label: str, zeta: float, *, rolling: bool) -> str | None:
+    """Why a mode of the comfort band below 1 % damping is physical, or None (not explained).
+
+    Known case: the wind-up of a free-rolling axle (``axle <name>`` with ``AxleParams.driven``
+    False): its wheels spin on bearings and pass no moment about the spin axis, so no tire force
+    acts on the housing's wind-up and no road input drives it; in a real truck the leaves' interleaf
+    friction in wind-up and the eye bushes damp it (not in the linear model).  Standing tires
+    (``rolling`` False) have no slip damping at all: a driven axle's wind-up is then undamped too.
+    """
+    if zeta >= 0.01:
+        return None
+    if label.startswith("axle "):
+        name = label.split(" ", 1)[1]
+        axle = next((a for a in params.axles if a.name == name), None)
+        if axle is not None and not axle.driven:
+            return ("free-rolling axle: its wheels pass no spin moment, so no tire force acts on its wind-up and "
+                    "the road does not drive it; interleaf friction in wind-up damps it in a real truck (not linear)")
+        if not rolling:
+            return "standing tires: no longitudinal slip damps the wind-up (give a driving speed)"
+    return None
+
+
+def truck_modes(params, options=None, f_max: float = 60.0, *, speed: float | None = None,
+                damped: bool = True) -> list[TruckMode]:
+    """Damped modes of the truck below ``f_max`` [Hz] (the driven ``truck_x`` held), labelled by
+    kinetic energy (module docstring).
+
+    ``speed`` [m/s]: the truck rolls at that speed — its contact patches slip against C/V
+    (lateral tires, driven axles' longitudinal slip); None: standing tires.  ``damped=False``: the
+    undamped normal modes (K φ = ω² M φ; ``damping_ratio`` NaN), for comparisons with undamped
+    references (closed forms, the pitch-plane model's undamped modes).
+    """
+    from truckride.truck.linearize import damping_matrix, mass_matrix, normal_modes, stiffness_matrix
+
+    ts, m, d, free = _static_truck(params, options, speed)
     split = EnergySplit(m, d)
-    M = split.M
-    C = damping_matrix(m, d, free)
-    # damped eigenvalues of the same linearisation
-    Mf = M[np.ix_(free, free)]
-    phi = nm.shapes[free]
-    w = 2 * np.pi * nm.frequency
-    K = Mf @ phi @ np.diag(w**2) @ np.linalg.inv(phi)  # = the symmetric K used by normal_modes
-    n = free.size
-    A = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(Mf, K), -np.linalg.solve(Mf, C)]])
-    lam = np.linalg.eigvals(A)
-    lam = lam[np.imag(lam) > 1e-6]
+    if damped:
+        M = mass_matrix(m, d)[np.ix_(free, free)]
+        K = stiffness_matrix(m, d, free)
+        C = damping_matrix(m, d, free)
+        freq, zeta, phi = damped_modes(M, K, C)
+    else:
+        nm = normal_modes(m, d, free)
+        freq, zeta, phi = nm.frequency, np.full(nm.frequency.size, np.nan), nm.shapes[free]
     out = []
-    for k, f in enumerate(nm.frequency):
+    for k, f in enumerate(freq):
         if f < 0.05 or f > f_max:
             continue
-        label, share, shares, body = split.label(nm.shapes[:, k])
-        zeta = float("nan")
-        if lam.size:
-            j = int(np.argmin(np.abs(np.imag(lam) - 2 * np.pi * f)))
-            zeta = float(-np.real(lam[j]) / abs(lam[j]))
-        out.append(TruckMode(frequency=float(f), damping_ratio=zeta, label=label, share=float(share),
-                             shares=shares, body_shares=body))
+        v = np.zeros(m.nv)
+        v[free] = phi[:, k]
+        label, share, shares, body = split.label(v)
+        out.append(TruckMode(frequency=float(f), damping_ratio=float(zeta[k]), label=label, share=float(share),
+                             shares=shares, body_shares=body,
+                             reason=(low_damping_reason(params, label, float(zeta[k]), rolling=speed is not None)
+                                     if damped else None)))
     return out
 
 

@@ -213,13 +213,18 @@ class TruckSetup:
             return mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n)
 
         self.xdof = int(m.joint("truck_x").dofadr[0])
-        self.free_dofs = np.array([i for i in range(m.nv) if i != self.xdof])
-        # per corner: the rolling tire's contact patch dof and qpos address (−1: standing tire)
+        # the rolling frame of the longitudinal slip patches moves at the set speed like truck_x
+        # (the road's frame: neither a free dof nor one the static solve moves); −1 without it
+        rj = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "rolling_frame_x")
+        self.rolling_dof = int(m.jnt_dofadr[rj]) if rj >= 0 else -1
+        self.free_dofs = np.array([i for i in range(m.nv) if i not in (self.xdof, self.rolling_dof)])
+        # per corner: the rolling tire's lateral contact patch dof and qpos address (−1: standing tire)
         jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"tire_patch_{c}_y") for c in self.corners]
         self.patch_dof = np.array([int(m.jnt_dofadr[j]) if j >= 0 else -1 for j in jid], dtype=np.intp)
         self.patch_qadr = np.array([int(m.jnt_qposadr[j]) if j >= 0 else -1 for j in jid], dtype=np.intp)
-        # the static solve holds the patches on their lane lines (standing tires; their weak lane
-        # springs alone would leave the lateral problem nearly singular)
+        # the static solve holds the lateral patches on their lane lines (standing tires; their weak
+        # lane springs alone would leave the lateral problem nearly singular); the longitudinal ones
+        # follow their contact points (truck_x is held: their carcass springs make them determinate)
         self.static_dofs = np.array([i for i in self.free_dofs if i not in set(self.patch_dof.tolist())])
         self.drive_act = aid("drive_speed")
         self.damper_act = np.array([aid(f"damper_{c}") for c in self.corners], dtype=np.intp)
@@ -265,13 +270,26 @@ class TruckSetup:
         # period (truckride.truck.tires.lateral_update); empty without lateral freedom
         fy = [aid(f"tire_{c}_fy") for c in self.corners]
         self.fy_act = np.array([a for a in fy if a >= 0], dtype=np.intp)
-        # per corner: the rolling tire's slip damping at the static load [N s/m] and the floor h k_y
-        # that keeps an unloaded patch stable and under its wheel
-        self.patch_c0 = np.array([float(m.dof_damping[i]) if i >= 0 else 0.0 for i in self.patch_dof])
-        ky = [-float(m.actuator_biasprm[a, 1]) if a >= 0 else 0.0 for a in fy]
-        self.patch_cmin = np.array([m.opt.timestep * k for k in ky])
-        self.patch_dmax = np.zeros(len(self.corners))  # μ F_z0 / k_y, set with F_z0 by reset()
-        self._lat_pack = None  # the lateral hook's packed arrays (lateral_step), rebuilt after each reset
+        # the load-scaled tire springs, one row each: the lateral springs (corner order), then the
+        # driven tires' longitudinal slip springs (tire_<c>_fxs): corner, spring actuator, patch dof
+        # and qpos address (−1: a standing tire's), the patch's slip damping at the static load
+        # [N s/m] and the floor h k that keeps an unloaded patch stable and under its wheel
+        rows = []
+        for i, c in enumerate(self.corners):
+            if fy[i] >= 0:
+                rows.append((i, fy[i], int(self.patch_dof[i]), int(self.patch_qadr[i])))
+        for i, c in enumerate(self.corners):
+            a = aid(f"tire_{c}_fxs")
+            if a >= 0:
+                j = m.joint(f"tire_slip_{c}_x")
+                rows.append((i, a, int(j.dofadr[0]), int(j.qposadr[0])))
+        r = np.array(rows, dtype=np.intp).reshape(-1, 4)
+        self.spring_corner, self.spring_act, self.spring_dof, self.spring_qadr = (r[:, k].copy() for k in range(4))
+        self.spring_c0 = np.array([float(m.dof_damping[i]) if i >= 0 else 0.0 for i in self.spring_dof])
+        self.spring_cmin = m.opt.timestep * -m.actuator_biasprm[self.spring_act, 1]
+        self.spring_dmax = np.zeros(len(rows))  # μ F_z0 / k, set with F_z0 by reset()
+        self.slip_act = self.spring_act[self.fy_act.size:].copy()  # the longitudinal slip springs
+        self._lat_pack = None  # the tire hook's packed arrays (lateral_step), rebuilt after each reset
         # Fancher leaf friction (SuspensionParams.friction_model): motors leaf_<c>_fric and the law's
         # per-corner constants F_c0 [N], k/W [1/m], β [m] (truckride.truck.leaf_friction, eq. 2)
         fr = [aid(f"leaf_{c}_fric") for c in self.corners]
@@ -290,24 +308,32 @@ class TruckSetup:
 
     @property
     def lateral(self) -> bool:
-        """The truck has lateral tire springs, updated from the vertical loads every period."""
+        """The truck has lateral tire springs (lateral freedom)."""
         return bool(self.fy_act.size)
 
     @property
+    def load_scaled(self) -> bool:
+        """The truck has tire springs that follow the vertical loads every period (lateral springs,
+        longitudinal slip springs): the engines call :meth:`lateral_step` after every period."""
+        return bool(self.spring_act.size)
+
+    @property
     def stepped(self) -> str | None:
-        """Why the truck needs the engine between steps (Fancher leaves, load-scaled lateral
-        tires), or None: open-loop engines (rollout, the batch rollout) cannot run such a truck."""
+        """Why the truck needs the engine between steps (Fancher leaves, load-scaled tire springs),
+        or None: open-loop engines (rollout, the batch rollout) cannot run such a truck."""
         if self.fancher is not None:
             return "Fancher leaf friction is updated every step"
         if self.lateral:
             return "the lateral tire forces follow the vertical loads every period"
+        if self.load_scaled:
+            return "the longitudinal slip forces follow the vertical loads every period"
         return None
 
     def update_lateral(self, d=None, m=None) -> None:
-        """Set the lateral tire forces' load dependence from the vertical tire forces now (eq. 3 of
+        """Set the tire springs' load dependence from the vertical tire forces now (eq. 3 of
         :func:`truckride.truck.subsystems.tires.add_tire_lateral`: the springs' controls, the rolling
-        tires' patch damping in the model, the friction limit); a no-op without lateral freedom."""
-        if self.fy_act.size:
+        tires' patch damping in the model, the friction limit); a no-op without such springs."""
+        if self.spring_act.size:
             d = self.data if d is None else d
             m = self.model if m is None else m
             self.lateral_step(d.actuator_force, d.actuator_length, d.ctrl, d.qpos, m.dof_damping)
@@ -317,30 +343,30 @@ class TruckSetup:
         the functions of :mod:`truckride.truck.tires`, numba-compiled where numba is (the Python loop
         calls this every period: 4 µs with its arrays packed into two, 13 µs with fifteen arguments)."""
         hook = _hooks()[0]
+        idx, par = self.lateral_pack()
         if hook is not None:
-            hook(actuator_force, ctrl, dof_damping, actuator_length, qpos, *self.lateral_pack())
+            hook(actuator_force, ctrl, dof_damping, actuator_length, qpos, idx, par)
             return
         from truckride.truck.tires import lateral_update, slide_patches
 
-        n = self.fy_act.size
-        u, c = np.empty(n), np.empty(n)
-        lateral_update(actuator_force[self.tires.act], self._fz0, self.patch_c0, self.patch_cmin, u, c)
-        ctrl[self.fy_act] = u
-        rolling = self.patch_dof >= 0
-        dof_damping[self.patch_dof[rolling]] = c[rolling]
-        slide_patches(actuator_length, self.fy_act, self.patch_qadr, self.patch_dmax, qpos)
+        lateral_update(actuator_force[idx[0]], par[0], par[1], par[2], par[4], par[5])
+        ctrl[idx[1]] = par[4]
+        rolling = idx[2] >= 0
+        dof_damping[idx[2][rolling]] = par[5][rolling]
+        slide_patches(actuator_length, idx[1], idx[3], par[3], qpos)
 
     def lateral_pack(self):
-        """The lateral tires' constants in two arrays, packed once per reset (F_z0 and μ F_z0/k_y come
-        with it): ``idx`` (4, n) vertical tire actuators, lateral actuators, patch dofs, patch qpos
-        addresses; ``par`` (6, n) F_z0, slip damping, its floor, deflection limit and two scratch rows
-        (:func:`truckride.truck.engines.compiled.lateral_hook`; n = 0 without lateral freedom)."""
+        """The load-scaled tire springs' constants in two arrays, packed once per reset (F_z0 and
+        μ F_z0/k come with it): ``idx`` (4, n) vertical tire actuators, spring actuators, patch dofs,
+        patch qpos addresses; ``par`` (6, n) F_z0, slip damping, its floor, deflection limit and two
+        scratch rows (:func:`truckride.truck.engines.compiled.lateral_hook`; n = 0 without such
+        springs).  Rows: the lateral springs, then the longitudinal slip springs."""
         if self._lat_pack is None:
-            n = self.fy_act.size
-            idx = np.ascontiguousarray(np.stack([self.tires.act[:n], self.fy_act, self.patch_dof[:n],
-                                                 self.patch_qadr[:n]]), dtype=np.intp)
-            par = np.ascontiguousarray(np.stack([self._fz0[:n], self.patch_c0[:n], self.patch_cmin[:n],
-                                                 self.patch_dmax[:n], np.zeros(n), np.zeros(n)]))
+            n = self.spring_act.size
+            idx = np.ascontiguousarray(np.stack([self.tires.act[self.spring_corner], self.spring_act,
+                                                 self.spring_dof, self.spring_qadr]).reshape(4, n), dtype=np.intp)
+            par = np.ascontiguousarray(np.stack([self._fz0[self.spring_corner], self.spring_c0, self.spring_cmin,
+                                                 self.spring_dmax, np.zeros(n), np.zeros(n)]).reshape(6, n))
             self._lat_pack = (idx, par)
         return self._lat_pack
 
@@ -431,10 +457,12 @@ class TruckSetup:
 
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
-        if self.fy_act.size:  # the patches' slip damping at the static load (a previous run scaled it)
-            rolling = self.patch_dof >= 0
-            m.dof_damping[self.patch_dof[rolling]] = self.patch_c0[rolling]
+        if self.spring_act.size:  # the patches' slip damping at the static load (a previous run scaled it)
+            rolling = self.spring_dof >= 0
+            m.dof_damping[self.spring_dof[rolling]] = self.spring_c0[rolling]
         d.qvel[self.xdof] = self.speed
+        if self.rolling_dof >= 0:
+            d.qvel[self.rolling_dof] = self.speed
         d.ctrl[self.drive_act] = self.speed
         # solve with the tires as plain linear springs (no lift-off clipping): an unloaded start
         # guess on a rough road would otherwise drop a tire's stiffness from Newton's matrix
@@ -468,10 +496,11 @@ class TruckSetup:
         self._static_defl = sd[self.defl_adr].copy()
         self.static_sensordata = sd.copy()
         self._fz0 = d.actuator_force[self.tires.act].copy()  # static tire loads [N] (tire_fx, lateral)
-        if self.fy_act.size:  # the rolling tires' friction limit as a carcass deflection
-            ky = -m.actuator_biasprm[self.fy_act, 1]
+        if self.spring_act.size:  # the rolling tires' friction limit as a carcass deflection
+            k = -m.actuator_biasprm[self.spring_act, 1]
             mu = {a.name: a.tire.friction for a in self.params.axles}
-            self.patch_dmax = np.array([mu[c.rsplit("_", 1)[0]] for c in self.corners]) * self._fz0 / ky
+            mu_c = np.array([mu[self.corners[i].rsplit("_", 1)[0]] for i in self.spring_corner])
+            self.spring_dmax = mu_c * self._fz0[self.spring_corner] / k
             self._lat_pack = None
         return res
 

@@ -31,7 +31,8 @@ from truckride.errors import InputError
 __all__ = ["GROUPS", "CheckResult", "NotAvailable", "Check", "Context", "check", "registered", "clear_registry"]
 
 #: Check groups, in report order (issue 6 §1–6).
-GROUPS = ("frame_modes", "pitch_plane", "driver", "quarter_car", "standards", "road_events", "thesis", "realism")
+GROUPS = ("frame_modes", "pitch_plane", "driver", "quarter_car", "standards", "road_events", "thesis", "realism",
+          "stationarity")
 
 
 class NotAvailable(Exception):  # noqa: N818 - reads as "raise NotAvailable(why)"

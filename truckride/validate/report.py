@@ -32,6 +32,7 @@ GROUP_TITLES = {
     "road_events": "6. Road events — obstacles, ISO 2631-5:2004 shocks, enveloping tire (issue 12)",
     "thesis": "7. Thesis results — side by side with ours",
     "realism": "8. Realism — the realistic truck vs published measurements of real trucks (issue 11)",
+    "stationarity": "9. Stationarity — 10 s window r.m.s. of every acceleration channel over long drives (issue 20)",
 }
 
 

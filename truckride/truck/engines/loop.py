@@ -111,6 +111,8 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
     rec_fric = np.zeros((C, nc))
     rec_damp = np.zeros((C, nc))
     rec_efc = np.zeros((C, nc))
+    rec_qc = np.zeros((C, m.nv))  # qfrc_constraint of each row's step (the energy balance)
+    qfrc_c = d.qfrc_constraint
     meas, measure = make_measurements(setup, sd)
     step_fn = None
     if plugin is not None:
@@ -153,6 +155,7 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
     else:
         d.ctrl[act] = U[0]  # = the equilibrium's controls (same road sample)
     rec_sd[0] = sd
+    rec_qc[0] = qfrc_c
     if in_order:
         rec_efc[0] = d.efc_force[r0:r1]
     elif fric_rows.size:
@@ -160,7 +163,7 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
     step = mujoco.mj_step
     check = setup.check_stable
     fan = setup.fancher
-    lateral = setup.update_lateral if setup.lateral else None
+    lateral = setup.update_lateral if setup.load_scaled else None
     fast = (U is not None and tire_ctrl is not None and step_fn is None and not every and fan is None
             and lateral is None)
     if fan is not None:  # Fancher leaves: their friction after every physics step (leaf_friction eq. 1)
@@ -175,7 +178,7 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
         if U is not None:
             rec_road[:rows], rec_hubx[:rows] = road_blk[:rows], hub_blk[:rows]
         part = RunRecord(rec_sd[:rows], rec_fric[:rows], rec_damp[:rows], rec_road[:rows], rec_hubx[:rows],
-                         "python-loop")
+                         "python-loop", rec_qc[:rows] if keep else rec_qc[:rows].copy())
         if on_chunk is not None:
             on_chunk(k0, part)
         return part
@@ -199,6 +202,7 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
                 step(m, d, nsub)
                 tire_ctrl[:] = U[j]
                 rec_sd[j] = sd
+                rec_qc[j] = qfrc_c
                 if d.nefc != nefc0:
                     fric_rows, fric_cols, nefc0 = setup.friction_rows()
                     in_order = False
@@ -232,6 +236,7 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
                             d.ctrl[dmp] = damper_f
                         rec_damp[j] = damper_f
                 rec_sd[j] = sd
+                rec_qc[j] = qfrc_c
                 if d.nefc != nefc0:
                     fric_rows, fric_cols, nefc0 = setup.friction_rows()
                     in_order = False

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 from truckride.truck.subsystems.statics import tire_free_radius
 
-__all__ = ["TireBuild", "add_tire", "add_tire_fx", "add_tire_lateral", "TIRE_FORCE_MAX", "PATCH_MASS", "LANE_TIME", "LOAD_RATIO_MAX"]
+__all__ = ["TireBuild", "add_tire", "add_tire_fx", "add_tire_lateral", "add_tire_slip", "TIRE_FORCE_MAX", "PATCH_MASS",
+           "LANE_TIME", "LOAD_RATIO_MAX", "ROLLING_FRAME_MASS"]
 
 TIRE_FORCE_MAX = 1.0e7  #: [N] upper end of the tire actuators' force range (only 0 matters: lift-off)
 #: [kg] mass of a rolling tire's contact patch body (numerical: small against the wheel, its own
@@ -28,6 +29,9 @@ LOAD_RATIO_MAX = 3.0
 #: [s] time constant of the driver's lane keeping on the slipping contact patches (slow against
 #: ride: a pole at 1/(2π·10 s) = 0.016 Hz; ESTIMATE, a driver corrects the path over seconds)
 LANE_TIME = 10.0
+#: [kg] mass of the rolling frame (:func:`add_tire_slip`): an inertial frame in effect; the slip
+#: forces' reaction changes its speed by F t / m, 1e-6 m/s after 10 kN for 1000 s
+ROLLING_FRAME_MASS = 1.0e10
 
 
 @dataclass
@@ -127,25 +131,100 @@ def add_tire_lateral(spec, ab, side: str, sign: float, *, speed: float | None = 
 
 
 def add_tire_fx(spec, ab, side: str, sign: float) -> str:
-    """A longitudinal tire force for side ``side`` of axle ``ab``: a motor ``tire_<axle>_<side>_fx``
-    along the axle's x (ctrl = F_x [N]; :class:`~truckride.truck.options.BuildOptions` ``tire_fx``).
-    On a driven axle (``AxleParams.driven``) it acts at site ``axle_<axle>_<side>_contact`` a loaded
-    radius under the hub and also winds the axle up by F_x · R about its centre (the driveline
-    reacts the wheel's spin moment on the housing); on a free-rolling axle at the hub site (the
-    bearings pass no spin moment: the contact force's moment spins the wheel).  Returns the
-    actuator's name."""
+    """The road's longitudinal force on side ``side`` of axle ``ab``: a motor ``tire_<axle>_<side>_fx``
+    along the axle's x at the hub site (ctrl = F_x [N]; :class:`~truckride.truck.options.BuildOptions`
+    ``tire_fx``), F_x = −F_z0 β, the fore-aft part of the normal force on the effective road slope β.
+
+    It acts at the hub on every axle: the normal force of a round tire on the effective road plane
+    passes through the wheel centre (Schmeitz 2004, ch. 4: the effective plane's normal through the
+    wheel centre), so it has no moment about the spin axis and winds no axle up.  The tangential
+    (slip) force that does is :func:`add_tire_slip`'s.  Returns the actuator's name."""
     import mujoco
 
     a = ab.params
     cn = f"{a.name}_{side}"
-    site = _contact_site(spec, ab, side, sign) if a.driven else f"axle_{a.name}_{side}_hub"
-    act = spec.add_actuator(name=f"tire_{cn}_fx", target=site, trntype=mujoco.mjtTrn.mjTRN_SITE)
+    act = spec.add_actuator(name=f"tire_{cn}_fx", target=f"axle_{a.name}_{side}_hub", trntype=mujoco.mjtTrn.mjTRN_SITE)
     act.gear = [1, 0, 0, 0, 0, 0]
     act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
     act.gainprm = [1.0] + [0.0] * 9
     act.biastype = mujoco.mjtBias.mjBIAS_NONE
     act.ctrllimited = False
     return f"tire_{cn}_fx"
+
+
+def _rolling_frame(spec):
+    """The world body ``rolling_frame`` on slide ``rolling_frame_x`` (made once): an inertial frame
+    that travels with the set speed V (the engines start it at V; nothing but the contact patches'
+    reactions acts on it, against :data:`ROLLING_FRAME_MASS`), the road's reference for the
+    longitudinal slip of :func:`add_tire_slip`."""
+    import mujoco
+
+    body = spec.body("rolling_frame")
+    if body is None:
+        body = spec.worldbody.add_body(name="rolling_frame", pos=[0.0, 0.0, 0.0], mass=ROLLING_FRAME_MASS,
+                                       inertia=[ROLLING_FRAME_MASS] * 3)
+        body.add_joint(name="rolling_frame_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+    return body
+
+
+def add_tire_slip(spec, ab, side: str, sign: float, *, speed: float, x_world: float = 0.0) -> str | None:
+    """The longitudinal slip force of side ``side``'s tires on a driven axle ``ab``
+    (``AxleParams.driven`` and ``TireParams.longitudinal_slip_stiffness``; else None and nothing
+    is added): an actuator ``tire_<axle>_<side>_fxs`` between the contact site
+    ``axle_<axle>_<side>_contact`` (a loaded radius under the hub, on the axle housing) and a
+    contact patch ``tire_slip_<axle>_<side>``, a child of :func:`_rolling_frame` on a slide
+    ``tire_slip_<axle>_<side>_x`` that slips against the damping C_κ / V.
+
+    The relaxation model of the longitudinal slip (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed.,
+    §7.2, the single-contact-point transient model: carcass spring k_x in series with the slip,
+    relaxation length σ_κ = C_κ / k_x), per side (twins: rates added)::
+
+        F_x = k_x (x_p − x_c) − c_x (ẋ_c − ẋ_p),     C_κ/V · u̇_p = F_x          (1)
+
+    with u_p the patch's slide, its velocity relative to the frame rolling at V.  Why that is the
+    slip: the wheel is locked to the housing (a driven axle, driveline taken as locked), so its
+    bottom point moves at ẋ_hub − (Ω_0 + θ̇) R = ẋ_c − V (Ω_0 R = V, θ the housing's wind-up,
+    ẋ_c the contact site's velocity); the tread at the patch slides over the road at that plus
+    the carcass's deflection rate, which is u̇_p.  A free-rolling wheel spins freely and carries
+    no tangential force (no wheel spin inertia is modelled).
+
+    Like the lateral patch (:func:`add_tire_lateral`), the slip damping and the carcass spring
+    follow the vertical load every control period (eq. 3 there) and the carcass deflection is held
+    to the friction limit μ F_z / k_x.  The patch's joint damping is implicit in MuJoCo's Euler;
+    its tiny mass (:data:`PATCH_MASS`) puts its own pole far above ride.  What it changes: the
+    axle wind-up, which the longitudinal slip damps (24 Hz on the realistic rear axle, ζ = 0 with
+    the open-loop force at the contact point).  Neglected: the effective rolling radius's
+    variation with load (a slip input on a locked driveline) and the driveline's compliance.
+    Returns the actuator's name.
+    """
+    import mujoco
+
+    a = ab.params
+    t = a.tire
+    if not a.driven or t.longitudinal_slip_stiffness is None:
+        return None
+    cn = f"{a.name}_{side}"
+    site = _contact_site(spec, ab, side, sign)
+    n = t.count_per_side
+    kx = t.longitudinal_stiffness * n
+    cx = t.longitudinal_damping * n
+    frame = _rolling_frame(spec)
+    patch = frame.add_body(name=f"tire_slip_{cn}", pos=[float(x_world), sign * a.track_width / 2, 0.0],
+                           mass=PATCH_MASS, inertia=[1e-3, 1e-3, 1e-3])
+    pj = patch.add_joint(name=f"tire_slip_{cn}_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+    pj.damping = [t.longitudinal_slip_stiffness * n / float(speed), 0.0, 0.0]
+    patch.add_site(name=f"tire_slip_{cn}", pos=[0, 0, 0], group=4)
+    act = spec.add_actuator(name=f"tire_{cn}_fxs", target=site, refsite=f"tire_slip_{cn}",
+                            trntype=mujoco.mjtTrn.mjTRN_SITE)
+    act.gear = [1, 0, 0, 0, 0, 0]
+    # F = S (1 − u) as the lateral spring: u = 1 − F_z / F_z0 written every period
+    act.gaintype = mujoco.mjtGain.mjGAIN_AFFINE
+    act.gainprm = [0.0, kx, cx] + [0.0] * 7
+    act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+    act.biasprm = [0.0, -kx, -cx] + [0.0] * 7
+    act.ctrllimited = True
+    act.ctrlrange = [1.0 - LOAD_RATIO_MAX, 1.0]
+    return f"tire_{cn}_fxs"
 
 
 def add_tire(spec, ab, side: str, sign: float) -> TireBuild:
