@@ -33,12 +33,24 @@ def _sine_road(amp=0.01, wavelength=2.0, length=80.0):
     return to_heightfield(RoadProfile(x, z, z.copy(), {"kind": "sine", "track_width": 2.0}), cell_y=0.25)
 
 
+def _first_energy_sensor(m) -> int:
+    """sensordata address of the first energy-audit sensor (or the end)."""
+    from truckride.truck.subsystems.sensors import ENERGY_PREFIX
+
+    for i in range(m.nsensor):
+        if m.sensor(i).name.startswith(ENERGY_PREFIX):
+            return int(m.sensor_adr[i])
+    return int(m.nsensordata)
+
+
 def test_flat_road_gives_no_force_and_the_same_truck():
     a = TruckSetup(P, None, speed=V, duration=0.5, options=FX)
     b = TruckSetup(P, None, speed=V, duration=0.5)
     assert a.fx_act.size == 4 and b.fx_act.size == 0
     ra, rb = run_rollout(a, leaf_forces=False), run_rollout(b, leaf_forces=False)
-    np.testing.assert_array_equal(ra.sensordata, rb.sensordata)
+    n0 = _first_energy_sensor(a.model)  # the energy audit's sensors (last) follow the actuators
+    assert n0 == _first_energy_sensor(b.model)
+    np.testing.assert_array_equal(ra.sensordata[:, :n0], rb.sensordata[:, :n0])
     np.testing.assert_array_equal(a.data.actuator_force[a.fx_act], 0.0)
 
 
@@ -117,10 +129,10 @@ def test_slip_damps_the_rear_windup_as_its_closed_form():
     assert a.driven
     t = a.tire
     n = t.count_per_side
-    I, kw = a.unsprung_mass * 0.15**2, windup_rate(a.suspension.spring_rate_per_side, a.suspension.leaf_length)
+    inertia, kw = a.unsprung_mass * 0.15**2, windup_rate(a.suspension.spring_rate_per_side, a.suspension.leaf_length)
     kx, cx, cs, r = t.longitudinal_stiffness * n, t.longitudinal_damping * n, t.longitudinal_slip_stiffness * n / V, t.radius
     # I s² (k + c s + C s) + k_w (k + c s + C s) + 2 r² (k + c s) C s = 0, a cubic in s
-    poly = (np.polymul([I, 0.0, kw], [cx + cs, kx]) + np.polyadd(np.zeros(4), 2 * r**2 * cs * np.array([0.0, cx, kx, 0.0])))
+    poly = (np.polymul([inertia, 0.0, kw], [cx + cs, kx]) + np.polyadd(np.zeros(4), 2 * r**2 * cs * np.array([0.0, cx, kx, 0.0])))
     roots = np.roots(poly)
     s0 = max((z for z in roots if z.imag > 1.0), key=lambda z: z.imag)
     f_ref, z_ref = abs(s0) / (2 * np.pi), -s0.real / abs(s0)

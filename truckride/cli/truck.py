@@ -273,6 +273,17 @@ def run(args) -> dict:
                       exposure_time=args.exposure_hours * 3600.0)
     result["seat_iso2631_5"] = dose.as_dict()
     result["warnings"] = truck_range_warnings(ev, sim.params)
+    energy = sig.meta.get("energy")
+    if energy is not None:  # the run's energy balance (truckride.truck.energy), the whole run from rest
+        result["energy"] = {k: energy[k] for k in ("road_input_J", "dissipated_J", "stored_change_J", "balance_error",
+                                                   "residual_J", "load_scaling_J", "dissipated_by_J",
+                                                   "negative_dissipation", "tolerance", "closes")}
+        if not energy["closes"]:
+            result["warnings"].append(f"energy balance does not close: residual {energy['residual_J']:.4g} J = "
+                                      f"{100 * energy['balance_error']:.2f} % of the road input "
+                                      f"(tolerance {100 * energy['tolerance']:g} %)")
+        for k in energy["negative_dissipation"]:
+            result["warnings"].append(f"energy source: '{k}' dissipates {energy['dissipated_by_J'][k]:.4g} J (< 0)")
     for key in ("tire_fx_fallback", "lateral_fallback"):  # the first warnings, in the order they happened
         if key in sig.meta:
             result["warnings"].insert(0, sig.meta[key])
@@ -296,6 +307,10 @@ def run(args) -> dict:
     lines.append("vertical a_w (Wk) per body segment:")
     for ch, r in segs.items():
         lines.append(f"  {ch.replace('_acc_z', ''):14s} {r.a_w:.3f} m/s^2")
+    if energy is not None:
+        lines.append(f"energy: road input {energy['road_input_J']:.4g} J = dissipated {energy['dissipated_J']:.4g} J "
+                     f"+ stored change {energy['stored_change_J']:.4g} J (balance error "
+                     f"{100 * energy['balance_error']:+.3f} %)")
     lines += [f"warning: {w}" for w in result["warnings"]]
     if plugin is not None:
         cres, clines = _controller_section(args, params, sim, plugin, used, seat, segs)

@@ -70,7 +70,13 @@ from truckride.truck.subsystems.seat import build_seat
 from truckride.truck.subsystems.sensors import add_sensors
 from truckride.truck.subsystems.statics import static_axle_loads, total_mass
 from truckride.truck.subsystems.stops import add_leaf_stops, add_seat_stops
-from truckride.truck.subsystems.tires import TIRE_FORCE_MAX, add_tire, add_tire_fx, add_tire_lateral, add_tire_slip
+from truckride.truck.subsystems.tires import (
+    TIRE_FORCE_MAX,
+    add_tire,
+    add_tire_fx,
+    add_tire_lateral,
+    add_tire_slip,
+)
 
 __all__ = ["SIDES", "TIRE_FORCE_MAX", "TruckSpec", "build_truck_spec", "static_axle_loads", "corner_names"]
 

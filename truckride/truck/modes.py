@@ -304,7 +304,12 @@ def truck_modes(params, options=None, f_max: float = 60.0, *, speed: float | Non
     undamped normal modes (K φ = ω² M φ; ``damping_ratio`` NaN), for comparisons with undamped
     references (closed forms, the pitch-plane model's undamped modes).
     """
-    from truckride.truck.linearize import damping_matrix, mass_matrix, normal_modes, stiffness_matrix
+    from truckride.truck.linearize import (
+        damping_matrix,
+        mass_matrix,
+        normal_modes,
+        stiffness_matrix,
+    )
 
     ts, m, d, free = _static_truck(params, options, speed)
     split = EnergySplit(m, d)

@@ -99,6 +99,10 @@ class BuildOptions:
         video renders from a visual twin (:meth:`~truckride.truck.setup.TruckSetup.visual_model`):
         MuJoCo places every geom every step, 3 % of the truck's step (bit-identical otherwise,
         tested).  The road's heightfield geom stays (the tires read it).
+    energy : bool
+        A rolling truck's energy-audit sensors (:func:`truckride.truck.subsystems.sensors.add_energy_sensors`)
+        and so its energy balance in every run's ``meta["energy"]`` (:mod:`truckride.truck.energy`);
+        False: neither (a smaller record per period).
 
     The ride height, axle anti-roll rates, cab mount track, frame roll inertia and lateral
     positions of lumped masses are truck data: :mod:`truckride.params`
@@ -117,6 +121,7 @@ class BuildOptions:
     solver: str = DEFAULT_SOLVER
     tire_fx: bool | None = None
     visual: bool | None = None
+    energy: bool = True
 
     def __post_init__(self):
         if isinstance(self.n_segments, bool) or not isinstance(self.n_segments, int) or self.n_segments < 1:
@@ -130,6 +135,8 @@ class BuildOptions:
         choice("solver", self.solver, SOLVERS)
         choice("integrator", self.integrator, INTEGRATORS)
         choice("leaf_model", self.leaf_model, LEAF_MODELS)
+        if not isinstance(self.energy, bool):
+            raise InputError(f"energy must be true or false, got {self.energy!r}")
         for name in ("tire_fx", "visual"):
             v = getattr(self, name)
             if v is not None and not isinstance(v, bool):

@@ -21,7 +21,8 @@ static value, i.e. the dynamic specific force; x fwd, y left, z up):
   positive up) [m] — the end-stops sit at ± ``SeatParams.clearance`` of it — and ``seat_vel``
   its rate [m/s].
 
-``meta["engine"]`` names the engine that produced the run.
+``meta["engine"]`` names the engine that produced the run; ``meta["energy"]`` is the run's energy
+balance (:func:`truckride.truck.energy.energy_of_record`; a rolling truck's, ``energy=False`` skips it).
 """
 
 from __future__ import annotations
@@ -53,6 +54,9 @@ class RunRecord:
         Road height under each hub [m] and the hub's x [m].
     engine : str
         Which engine stepped the run.
+    qfrc_constraint : ndarray (n + 1, nv) or None
+        Generalised constraint forces of each row's step (friction losses) for the energy
+        balance (:mod:`truckride.truck.energy`); None: not recorded (that term is then NaN).
     """
 
     sensordata: np.ndarray
@@ -61,14 +65,17 @@ class RunRecord:
     road: np.ndarray
     hub_x: np.ndarray
     engine: str
+    qfrc_constraint: np.ndarray | None = None
 
 
 def concat_records(a: RunRecord, b: RunRecord) -> RunRecord:
     """``b``'s rows after ``a``'s (consecutive chunks of one run)."""
     fr = None if a.leaf_friction is None or b.leaf_friction is None else np.concatenate([a.leaf_friction,
                                                                                           b.leaf_friction])
+    qc = (None if a.qfrc_constraint is None or b.qfrc_constraint is None
+          else np.concatenate([a.qfrc_constraint, b.qfrc_constraint]))
     return RunRecord(np.concatenate([a.sensordata, b.sensordata]), fr, np.concatenate([a.damper, b.damper]),
-                     np.concatenate([a.road, b.road]), np.concatenate([a.hub_x, b.hub_x]), b.engine)
+                     np.concatenate([a.road, b.road]), np.concatenate([a.hub_x, b.hub_x]), b.engine, qc)
 
 
 def channel_names(setup, *, leaf_force: bool = True) -> list[str]:
@@ -92,8 +99,11 @@ def _unit(nm: str) -> str:
     return "m/s" if nm.endswith("_vel") or nm == "speed" else "N"
 
 
-def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: float | None = None) -> Signals:
-    """The channels of a run (module docstring) from its raw record."""
+def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: float | None = None, *,
+               energy: bool = True) -> Signals:
+    """The channels of a run (module docstring) from its raw record; ``energy``: also its energy
+    balance in ``meta["energy"]`` (:mod:`truckride.truck.energy`; None for a truck without the
+    audit's sensors)."""
     m = setup.model
     sd = rec.sensordata
     n = sd.shape[0] - 1
@@ -134,6 +144,10 @@ def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: flo
             "timestep_source": tc.source, "timestep_margin": tc.margin,
             "solver": setup.options.solver, "engine": rec.engine,
             "n_segments": setup.truck_spec.options.n_segments}
+    if energy:
+        from truckride.truck.energy import energy_of_record
+
+        info["energy"] = energy_of_record(setup, rec)
     info.update(meta or {})
     sig = Signals(t, {nm: ch[nm] for nm in names}, units, info)
     if output_rate is not None:

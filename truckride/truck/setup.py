@@ -275,7 +275,7 @@ class TruckSetup:
         # and qpos address (−1: a standing tire's), the patch's slip damping at the static load
         # [N s/m] and the floor h k that keeps an unloaded patch stable and under its wheel
         rows = []
-        for i, c in enumerate(self.corners):
+        for i in range(len(self.corners)):
             if fy[i] >= 0:
                 rows.append((i, fy[i], int(self.patch_dof[i]), int(self.patch_qadr[i])))
         for i, c in enumerate(self.corners):

@@ -187,7 +187,7 @@ def _signals(setups, tables, rec_sd, rec_qc, rec_damp, engine, meta, output_rate
         else:
             fric = friction_from_qfrc(s, rec_qc[i]) if rec_qc is not None else None
         hx, z, _ = tables[i]
-        rec = RunRecord(rec_sd[i], fric, rec_damp[i], z, hx, engine)
+        rec = RunRecord(rec_sd[i], fric, rec_damp[i], z, hx, engine, None if rec_qc is None else rec_qc[i])
         sigs.append(to_signals(s, rec, {"batch": f"{i}/{ns}", **(meta or {})}, output_rate))
     return sigs
 

@@ -121,19 +121,20 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
     if every:
         trace = np.empty((n // every + 1, m.nq))
         trace[0] = d.qpos
-    zeros = np.zeros((1, nc))
 
     def part(k0, sd_rows, qc_rows):
         rows = sd_rows.shape[0]
         fric = friction_from_qfrc(setup, qc_rows) if leaf_forces else None
         hx, z, _ = sched.rows(k0, k0 + rows)
-        return RunRecord(sd_rows, fric, np.zeros((rows, nc)), z, hx, "rollout")
+        return RunRecord(sd_rows, fric, np.zeros((rows, nc)), z, hx, "rollout", qc_rows)
 
     rec_sd = np.empty((n + 1, m.nsensordata)) if keep else None
     # the leaves' friction solved chunk by chunk: (n + 1, n_corners) kept, not qfrc_constraint's nv columns
     rec_fr = np.empty((n + 1, len(setup.corners))) if keep and leaf_forces else None
+    rec_qc = np.empty((n + 1, m.nv)) if keep else None  # the energy balance's friction term
     if keep:
         rec_sd[0] = d.sensordata
+        rec_qc[0] = d.qfrc_constraint
         if leaf_forces:
             rec_fr[0] = friction_from_qfrc(setup, d.qfrc_constraint[None, :])[0]
     if on_chunk is not None:
@@ -142,7 +143,7 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
     load_batch_state(b, [setup])
     # time: where a simulation that MuJoCo stopped (warning) was when it stopped (the error message's t)
     t_spec = int(mujoco.mjtState.mjSTATE_TIME)
-    record = ["sensordata", t_spec] + (["qfrc_constraint"] if leaf_forces else []) + (["qpos"] if every else [])
+    record = ["sensordata", t_spec, "qfrc_constraint"] + (["qpos"] if every else [])
     ctrl0 = d.ctrl.copy()
     k = 0
     while k < n:
@@ -156,9 +157,10 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
         if not np.isfinite(sd_rows).all():
             raise UnstableSimulationError("MuJoCo truck went unstable (non-finite sensors); "
                                           "reduce the time step or check the parameters")
-        qc_rows = out["qfrc_constraint"][0, nsub - 1::nsub] if leaf_forces else zeros
+        qc_rows = out["qfrc_constraint"][0, nsub - 1::nsub]
         if keep:
             rec_sd[k + 1:k + 1 + kp] = sd_rows
+            rec_qc[k + 1:k + 1 + kp] = qc_rows
             if leaf_forces:
                 rec_fr[k + 1:k + 1 + kp] = friction_from_qfrc(setup, qc_rows)
         if on_chunk is not None:
@@ -179,4 +181,4 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
     if not keep:
         return None
     hx, z, _ = sched.rows(0, n + 1)
-    return RunRecord(rec_sd, rec_fr, np.zeros((n + 1, nc)), z, hx, "rollout")
+    return RunRecord(rec_sd, rec_fr, np.zeros((n + 1, nc)), z, hx, "rollout", rec_qc)

@@ -10,15 +10,19 @@ IMU site, in the order the subsystems added them; then all leaf deflections
 exact body velocity ẋ1 of that corner, which an ECU cannot measure (it integrates the
 accelerometer) but an analysis of the laws may use (``SensorModel(velocity="true")``); after them
 the seat suspension's travel ``seat_travel`` and rate ``seat_vel`` (``seat_z``, positive up, 0 at
-mid-ride: end-stop contact and friction stick in the range checks).
+mid-ride: end-stop contact and friction stick in the range checks).  A rolling truck (a build for a
+speed) then has the energy audit's sensors (:func:`add_energy_sensors`, :mod:`truckride.truck.energy`).
 """
 
 from __future__ import annotations
 
-__all__ = ["add_sensors"]
+__all__ = ["add_sensors", "add_energy_sensors", "ENERGY_PREFIX"]
+
+#: name prefix of the energy audit's sensors
+ENERGY_PREFIX = "energy_"
 
 
-def add_sensors(spec, sites, corners, sae_corners=(), axles=()) -> None:
+def add_sensors(spec, sites, corners, sae_corners=(), axles=(), *, energy: bool = False) -> None:
     """Add the truck's sensors to ``spec``.
 
     Parameters
@@ -32,6 +36,8 @@ def add_sensors(spec, sites, corners, sae_corners=(), axles=()) -> None:
         Corners with an SAE three-link leaf (joint-angle sensors).
     axles : sequence of str
         Axle names with a ``frame_<axle>_imu`` site (velocity sensors).
+    energy : bool
+        Also the energy audit's sensors, after all others (:func:`add_energy_sensors`).
     """
     import mujoco
 
@@ -57,3 +63,30 @@ def add_sensors(spec, sites, corners, sae_corners=(), axles=()) -> None:
     # last, so every address before them is that of a truck without them
     spec.add_sensor(name="seat_travel", type=S.mjSENS_JOINTPOS, objtype=Obj.mjOBJ_JOINT, objname="seat_z")
     spec.add_sensor(name="seat_vel", type=S.mjSENS_JOINTVEL, objtype=Obj.mjOBJ_JOINT, objname="seat_z")
+    if energy:
+        add_energy_sensors(spec)
+
+
+def add_energy_sensors(spec) -> None:
+    """The state and the forces the energy audit (:mod:`truckride.truck.energy`) integrates, read
+    by every engine with the one ``sensordata`` copy it makes per control period: per joint (all
+    1-dof) ``energy_q_<joint>`` (jointpos) and ``energy_v_<joint>`` (jointvel); per actuator
+    ``energy_f_<act>``, ``energy_v_<act>``, ``energy_l_<act>`` (force, velocity, length); per damped
+    tendon ``energy_tv_<tendon>`` (velocity).  Added last, for every element the spec has then, so
+    a new joint, actuator or damped tendon enters the audit without a change here.  Sensors
+    compute nothing MuJoCo does not compute anyway (copies of qpos, qvel and the actuator state)."""
+    import mujoco
+    import numpy as np
+
+    S, Obj = mujoco.mjtSensor, mujoco.mjtObj
+    p = ENERGY_PREFIX
+    for j in spec.joints:
+        spec.add_sensor(name=f"{p}q_{j.name}", type=S.mjSENS_JOINTPOS, objtype=Obj.mjOBJ_JOINT, objname=j.name)
+    for j in spec.joints:
+        spec.add_sensor(name=f"{p}v_{j.name}", type=S.mjSENS_JOINTVEL, objtype=Obj.mjOBJ_JOINT, objname=j.name)
+    for kind, tag in ((S.mjSENS_ACTUATORFRC, "f"), (S.mjSENS_ACTUATORVEL, "v"), (S.mjSENS_ACTUATORPOS, "l")):
+        for a in spec.actuators:
+            spec.add_sensor(name=f"{p}{tag}_{a.name}", type=kind, objtype=Obj.mjOBJ_ACTUATOR, objname=a.name)
+    for t in spec.tendons:
+        if np.any(np.asarray(t.damping) > 0):
+            spec.add_sensor(name=f"{p}tv_{t.name}", type=S.mjSENS_TENDONVEL, objtype=Obj.mjOBJ_TENDON, objname=t.name)
