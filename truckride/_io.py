@@ -209,7 +209,8 @@ def read_csv_table(path, *, min_rows: int = 2, min_cols: int = 2) -> tuple[list[
     lines = [ln for ln in read_text(p, "CSV file").splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     if not lines:
         raise InputError(f"CSV file {str(p)!r} is empty; expected a header line and numeric rows")
-    header = [h.strip() for h in next(csv.reader([lines[0]]))]
+    # a name may carry its unit, "seat_acc_z [m/s^2]" (write_csv_table): the column is "seat_acc_z"
+    header = [split_unit(h)[0] for h in next(csv.reader([lines[0]]))]
     if len(header) < min_cols:
         raise InputError(f"CSV file {str(p)!r} has {len(header)} column(s); at least {min_cols} are required")
     body = lines[1:]
@@ -228,8 +229,20 @@ def read_csv_table(path, *, min_rows: int = 2, min_cols: int = 2) -> tuple[list[
     return header, data
 
 
+_UNIT_IN_NAME = re.compile(r"^(?P<name>.*?)\s*\[(?P<unit>[^\[\]]*)\]$")
+
+
+def split_unit(header_name: str) -> tuple[str, str]:
+    """``"seat_acc_z [m/s^2]"`` → ``("seat_acc_z", "m/s^2")``; a name without brackets has unit ``""``."""
+    h = header_name.strip()
+    m = _UNIT_IN_NAME.match(h)
+    return (m.group("name"), m.group("unit").strip()) if m and m.group("name") else (h, "")
+
+
 def read_csv_units(path) -> dict[str, str]:
-    """The units of a CSV's columns from its ``# units:`` comment line (empty if it has none)."""
+    """The units of a CSV's columns: from its header names (``seat_acc_z [m/s^2]``, as
+    :func:`write_csv_table` writes them), or from the ``# units:`` comment line older truckride
+    versions wrote (empty if it has neither)."""
     try:
         with open(path, encoding="utf-8-sig", errors="replace") as fh:
             for line in fh:
@@ -237,7 +250,8 @@ def read_csv_units(path) -> dict[str, str]:
                     pairs = (item.split("=", 1) for item in line[len(_UNITS_TAG):].strip().split(","))
                     return {k.strip(): v.strip() for k, v in (p for p in pairs if len(p) == 2)}
                 if line.strip() and not line.lstrip().startswith("#"):
-                    break
+                    names = (split_unit(h) for h in next(csv.reader([line])))
+                    return {n: u for n, u in names if u}
     except OSError:
         pass
     return {}
@@ -263,13 +277,14 @@ _UNITS_TAG = "# units: "
 def write_csv_table(path, header, columns, fmt: str = "%.9g", *, units: dict | None = None) -> Path:
     """Write equal-length columns with a header line, atomically.
 
-    ``units`` (column name -> unit) goes into a first comment line ``# units: t=s,seat_acc_z=m/s^2``
-    that :func:`read_csv_units` reads back (and every reader skips as a comment).
+    ``units`` (column name -> unit) go into the header names, ``t [s],seat_acc_z [m/s^2]``, which
+    :func:`read_csv_units` and :func:`read_csv_table` read back. The file is one header line and
+    numbers, so a default reader (``pandas.read_csv``, a spreadsheet, ``csv.DictReader``)
+    reads it as it is; a comment line above the header (what this wrote before) is read as the header.
     """
     arr = np.column_stack([np.asarray(c, dtype=float) for c in columns])
+    units = units or {}
     with atomic_write(path, "w", newline="") as fh:
-        if units:
-            fh.write(_UNITS_TAG + ",".join(f"{h}={units[h]}" for h in header if units.get(h)) + "\n")
-        fh.write(",".join(header) + "\n")
+        fh.write(",".join(f"{h} [{units[h]}]" if units.get(h) else h for h in header) + "\n")
         np.savetxt(fh, arr, delimiter=",", fmt=fmt)
     return Path(path)

@@ -110,9 +110,9 @@ CASES = [
     ("drive-duration-zero", ["drive", "--duration", "0"], "0 is not allowed"),
     ("drive-run-in", ["drive", "--duration", "1", "--run-in", "3"], "run-in must be in"),
     ("drive-run-in-neg", ["drive", "--duration", "1", "--run-in", "-1"], "-1 is not allowed"),
-    ("drive-segments-huge", ["drive", "--segments", "100000"], "from 2 to 40"),
-    ("drive-segments-1000", ["drive", "--segments", "1000"], "from 2 to 40"),
-    ("drive-segments-zero", ["drive", "--segments", "0"], "from 2 to 40"),
+    ("drive-segments-huge", ["drive", "--segments", "100000"], "from 1 to 40"),
+    ("drive-segments-1000", ["drive", "--segments", "1000"], "from 1 to 40"),
+    ("drive-segments-zero", ["drive", "--segments", "0"], "from 1 to 40"),
     ("drive-seed", ["drive", "--seed", "-1"], "seed must be an integer from 0"),
     ("drive-fps", ["drive", "--fps", "7", "--video", "v.mp4"], "must divide 1000 Hz"),
     ("drive-fps-neg", ["drive", "--fps", "-25"], "-25 is not allowed"),
@@ -282,16 +282,57 @@ def test_there_are_at_least_100_cases():
     assert len({c[0] for c in CASES}) == len(CASES)
 
 
-@pytest.mark.skipif(sys.platform == "win32" or os.geteuid() == 0, reason="root writes into read-only folders")
+#: root without the capabilities that let it write anywhere (CAP_DAC_OVERRIDE and friends), dropped
+#: from the bounding set so that the child cannot regain them: a read-only folder is read-only to it.
+#: (Dropping to ``nobody`` instead fails where the interpreter lives under a private /root.)
+_UNPRIVILEGED = ["setpriv", "--bounding-set=-dac_override,-dac_read_search,-fowner",
+                 "--inh-caps=-dac_override,-dac_read_search,-fowner"]
+
+
+def _unprivileged_prefix(folder: Path) -> list[str] | None:
+    """The command prefix that makes this root process unprivileged for ``folder`` (mode 555), or
+    None where there is no way (no setpriv, or the container forbids dropping capabilities)."""
+    import shutil
+    import subprocess
+
+    if shutil.which("setpriv") is None:
+        return None
+    probe = subprocess.run([*_UNPRIVILEGED, sys.executable, "-c",
+                            f"open({str(folder / 'probe')!r}, 'w')"], capture_output=True, text=True, timeout=60)
+    if probe.returncode == 0:  # the drop did not take: still writes into the folder
+        (folder / "probe").unlink()
+        return None
+    return _UNPRIVILEGED if "PermissionError" in probe.stderr else None
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX permissions")
 def test_read_only_folder_is_refused_before_work(workdir, capsys):
+    """A folder the user cannot write into is refused before any work, in one line. Root writes
+    everywhere, so as root (CI containers) the run is a subprocess with those capabilities dropped."""
+    import subprocess
+
     ro = workdir / "ro"
     ro.mkdir()
     ro.chmod(0o555)
+    argv = ["road", "--road", "C", "--length", "100", "--dx", "0.05", "--seed", "1", "--out", "r.csv",
+            "--crg", "ro/r.crg"]
     try:
-        assert main(["road", "--road", "C", "--length", "100", "--dx", "0.05", "--seed", "1",
-                     "--out", "r.csv", "--crg", "ro/r.crg"]) == 2
-        assert "cannot write into folder 'ro'" in capsys.readouterr().err
+        if os.geteuid() != 0:
+            assert main(argv) == 2
+            err = capsys.readouterr().err
+        else:
+            prefix = _unprivileged_prefix(ro)
+            if prefix is None:
+                pytest.skip("running as root with no way to drop the write-anywhere capabilities (setpriv)")
+            run = subprocess.run([*prefix, sys.executable, "-c",
+                                  "import sys; from truckride.cli import main; sys.exit(main(sys.argv[1:]))", *argv],
+                                 capture_output=True, text=True, timeout=300, cwd=workdir)
+            assert run.returncode == 2, run.stderr
+            err = run.stderr
+        assert "cannot write into folder 'ro'" in err
+        assert len(err.strip().splitlines()) == 1, err
         assert not (workdir / "r.csv").exists()
+        assert not list(ro.iterdir())
     finally:
         ro.chmod(0o755)
 

@@ -149,3 +149,25 @@ def test_bad_input_one_line(call, match):
     with pytest.raises(InputError, match=match) as err:
         call(a)
     assert "\n" not in str(err.value)
+
+
+def test_daily_dose_from_repeats_states_its_assumption():
+    """Issue 24 item 4: a record met N times a day is the same dose as N records' time of exposure."""
+    import numpy as np
+    import pytest
+
+    from truckride.comfort.iso2631_5 import shock_dose
+    from truckride.errors import InputError
+
+    fs = 500.0
+    t = np.arange(0, 10, 1 / fs)
+    az = 5.0 * np.exp(-(((t % 2.0) - 1.0) / 0.05) ** 2)
+    by_n = shock_dose(None, None, az, fs, repeats=100)
+    by_t = shock_dose(None, None, az, fs, exposure_time=100 * 10.0)
+    assert by_n.s_ed == pytest.approx(by_t.s_ed, rel=1e-12) and by_n.repeats == pytest.approx(100)
+    assert by_n.as_dict()["daily repetitions of the record"] == pytest.approx(100)
+    assert "repeated 100 times a day" in by_n.assumption
+    with pytest.raises(InputError, match="exactly one of exposure_time"):
+        shock_dose(None, None, az, fs, exposure_time=3600.0, repeats=3)
+    with pytest.raises(InputError, match="exactly one of exposure_time"):
+        shock_dose(None, None, az, fs)

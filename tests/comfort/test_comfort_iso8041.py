@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 import scipy.fft
 
+import truckride.data as _reference_data
 from truckride.comfort import mtvv, rms, running_rms, vdv, weight
 from truckride.comfort.iso8041 import sawtooth_burst, switched_sine
 from truckride.comfort.weighting import band_limiting_response
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(_reference_data.__file__).parent  # the reference data shipped in the package (truckride/data)
 FS = 1000.0  # the rate truckride simulations deliver
 # ISO 8041-1 Table 8 tolerances: 10 % (r.m.s., MTVV), 12 % (VDV)
 TOL = {"rms": 0.10, "vdv": 0.12, "mtvv_linear": 0.10, "mtvv_exponential": 0.10}

@@ -6,11 +6,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import truckride.data as _reference_data
 from truckride.comfort import WEIGHTINGS, frequency_response, weight, weighting_sos
 from truckride.comfort.weighting import band_limiting_response
 from truckride.errors import InputError
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(_reference_data.__file__).parent  # the reference data shipped in the package (truckride/data)
 NOMINAL = [0.5, 0.63, 0.8, 1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8, 10, 12.5, 16, 20, 25, 31.5, 40, 50, 63, 80]
 
 
@@ -20,7 +21,7 @@ def _rows(name):
 
 
 def test_iso2631_table3_at_nominal_frequencies():
-    # ISO 2631-1 Table 3 (tests/data/iso2631_table.csv, corrected from thesis Table 3.1) prints
+    # ISO 2631-1 Table 3 (truckride/data/iso2631_table.csv, corrected from thesis Table 3.1) prints
     # factors x1000 to 3 significant figures and dB to 0.01 dB, evaluated at the nominal band
     # frequencies. Tolerance: one unit of the last printed digit (the standard's own rounding
     # of intermediate values leaves two entries, Wk 1.25 and 16 Hz, 0.55 and 0.70 units off),

@@ -93,9 +93,18 @@ def test_mr_dampers_have_no_compiled_form(params, damper):
         pack_plugin(p)
 
 
-def test_noise_blocks_equal_period_draws():
-    # one standard_normal((K, 4, n)) call = K calls of (4, n): the kernel's noise is the ECU's
-    a = np.random.default_rng(7)
-    b = np.random.default_rng(7)
-    block = a.standard_normal((50, 4, 2))
-    assert np.array_equal(block, np.stack([b.standard_normal((4, 2)) for _ in range(50)]))
+def test_noise_blocks_equal_period_draws(params):
+    """The compiled engine draws a block of K periods' sensor noise at once
+    (:meth:`CompiledECU.draw_noise`); the kernel is the ECU only if that block equals K draws of one
+    period each from ECUs packed alike (same seed, every axle's generator, the (K, 4, nc) layout)."""
+    ecus = [pack_plugin(_pair(params, "skyhook", "ideal", SENSORS["noise+latency"])[1]) for _ in range(2)]
+    block = ecus[0].draw_noise(50)
+    periods = np.stack([ecus[1].draw_noise(1)[0] for _ in range(50)])
+    assert block.shape == (50, 4, ecus[0].nc) and np.all(np.isfinite(block))
+    assert np.array_equal(block, periods)
+    assert np.std(block) == pytest.approx(1.0, rel=0.1)  # standard normal, 800 draws: 4 sigma = 0.1
+    # one draw per corner, not one column broadcast to all four
+    assert not np.array_equal(block[:, :, 0], block[:, :, -1])
+    # ideal sensors draw nothing: zeros, and the generators are not advanced
+    quiet = pack_plugin(_pair(params, "skyhook", "ideal", SENSORS["ideal"])[1])
+    assert not np.any(quiet.draw_noise(5))

@@ -8,6 +8,7 @@ import pytest
 import scipy.linalg
 import scipy.signal
 
+import truckride.data as _reference_data
 from truckride.driver import (
     SEGMENTS,
     PatilDriver,
@@ -21,7 +22,7 @@ from truckride.driver import (
 )
 from truckride.errors import InputError
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(_reference_data.__file__).parent  # the reference data shipped in the package (truckride/data)
 F = np.geomspace(0.5, 20.0, 60)
 
 

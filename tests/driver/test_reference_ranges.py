@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import truckride.data as _reference_data
 import truckride.driver.reference as reference
 from truckride.driver import (
     PatilDriver,
@@ -24,7 +25,7 @@ from truckride.driver.reference import (
 )
 from truckride.errors import InputError
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(_reference_data.__file__).parent  # the reference data shipped in the package (truckride/data)
 
 
 def test_reference_docstring_examples():

@@ -5,7 +5,7 @@ import pytest
 
 gymnasium = pytest.importorskip("gymnasium")
 
-from truckride import env  # noqa: E402  (registers truckride/TruckRide-v0)
+from truckride import env  # noqa: E402  (registers truckride/TruckRide-v0; a fresh interpreter: test_env_hardening.py)
 
 
 def test_check_env_passes():
@@ -19,7 +19,7 @@ def test_default_constructor_and_registration():
     assert env.GYM_ID in gymnasium.registry
     e = gymnasium.make(env.GYM_ID, task_kwargs={"duration": 0.02})
     obs, info = e.reset(seed=3)
-    assert obs.shape == e.observation_space.shape and "scenario" in info
+    assert obs.shape == e.observation_space.shape and info["speed_kmh"] == pytest.approx(3.6 * info["speed_m_s"])
     obs2, info2 = e.reset(seed=3)
     np.testing.assert_array_equal(obs, obs2)
     assert info == info2

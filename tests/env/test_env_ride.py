@@ -132,12 +132,12 @@ def test_bad_input_one_line_value_errors():
         env.load("ride", environment_kwargs={"time_limit": 3})
     e = env.load("ride", task_kwargs={"random": 0, **SHORT})
     e.reset()
-    with pytest.raises(InputError, match=r"action must have shape \(4,\) .*got shape \(3,\)"):
+    # what the user catches is ValueError; truckride raises its InputError, a ValueError
+    with pytest.raises(ValueError, match=r"action must have shape \(4,\) .*got shape \(3,\)") as err:
         e.step(np.zeros(3))
+    assert isinstance(err.value, InputError)
     with pytest.raises(ValueError, match=r"action must lie in \[0, 1\]"):
         e.step(np.array([0, 0, 1.5, 0]))
     with pytest.raises(ValueError, match=r"action must lie in \[0, 1\]"):
         e.step(np.array([0, np.nan, 0, 0]))
-    for exc in (InputError,):
-        assert issubclass(exc, ValueError)
     assert e.step(np.zeros(4)).step_type == dm_env.StepType.MID

@@ -55,7 +55,9 @@ def test_policy_file_roundtrip_and_bad_files(tmp_path):
 
 
 def test_zero_policy_is_near_passive_in_drive(tmp_path):
-    """θ = 0 asks for the passive force (up to the 1 mm/s regularisation): a_v within 2 %."""
+    """θ = 0 asks for the passive force up to the ε = 1 mm/s regularisation of c* = F*/v_rel near the
+    velocity reversals: a_v within 5e-5 (measured 5.5e-6 and 7.8e-6 on two machines), and not
+    bit-identical (the policy path ran: the regularisation is its only trace)."""
     from truckride.env.learn import ride_metrics
     from truckride.env.ride import build_road
     from truckride.truck.simulate import TruckSimulation
@@ -67,7 +69,8 @@ def test_zero_policy_is_near_passive_in_drive(tmp_path):
                      ["front_L", "front_R", "rear_L", "rear_R"])
     b = ride_metrics(TruckSimulation(p, hf, speed=60 / 3.6, duration=1.5).run(), 0.3,
                      ["front_L", "front_R", "rear_L", "rear_R"])
-    assert a["a_v"] == pytest.approx(b["a_v"], rel=0.02)
+    assert a["a_v"] == pytest.approx(b["a_v"], rel=5e-5)
+    assert a["a_v"] != b["a_v"]
 
 
 def test_learn_cli_bad_input(tmp_path, capsys):

@@ -15,7 +15,7 @@ from truckride.errors import InputError, UnstableSimulationError
 from truckride.experiments import batching, campaign_from_dict, read_table, run_campaign
 from truckride.experiments import models as exp_models
 
-HOW = {"engine", "wall_s", "worker", "finished_at"}  # how a row was made, not what it says
+HOW = {"engine", "wall_s", "worker", "finished_at", "batch_fallback"}  # how a row was made, not what it says
 
 # two roads x two speeds, passive and skyhook: 1.5 s drives
 MIXED = {"experiment": {"name": "mixed", "duration": 1.5, "run_in": 0.5},
@@ -81,6 +81,9 @@ def test_an_unstable_run_keeps_the_rows_of_its_group(tmp_path, monkeypatch):
     monkeypatch.setattr(batching, "_run_batch", spy)
     _, batch = _store(c, tmp_path / "batch")
     assert calls and "run 1 of the batch went unstable" in calls[0]
+    # the serial rerun is recorded in every row of the group, never silent (issue 24 item 10)
+    assert all(r["batch_fallback"].startswith("unstable in a batch of 3 (run 1 of the batch went unstable")
+               for r in batch.values())
     _, serial = _store(c, tmp_path / "serial", engine="serial")
     _same_rows(serial, batch)
     by_seed = {r["seed"]: r for r in batch.values()}

@@ -170,7 +170,7 @@ def test_bad_factors_are_one_line_errors(factors, msg):
     ({"factors": {"speed": [60]}, "design": {"kind": "lhs"}}, r"needs n, an integer >= 1"),
     ({"factors": {"speed": [60]}, "design": {"kind": "grid", "n": 4}}, r"n is for random, lhs and sobol"),
     ({"factors": {"speed": [60]}, "design": {"kind": "lhs", "n": 4, "cross": ["seed"]}}, r"cross names 'seed'"),
-    ({"experiment": {"duration": 2.0, "run_in": 3.0}, "factors": {"speed": [60]}}, r"run_in must be in \[0, duration"),
+    ({"experiment": {"duration": 2.0, "run_in": 3.0}, "factors": {"speed": [60]}}, r"run_in = 3 s is not allowed with duration = 2 s; allowed: 0 to duration - 0.2 s"),
     ({"experiment": {"params": "nope.toml"}, "factors": {"speed": [60]}}, r"parameter file .*nope.toml.* does not exist"),
 ])
 def test_bad_campaigns_are_one_line_errors(data, msg):

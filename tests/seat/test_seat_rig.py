@@ -156,7 +156,10 @@ def test_bad_parameters_are_refused_in_one_line():
         Occupant.parse("dummy")
     with pytest.raises(InputError, match="seed must be an integer"):
         generate_input("EM3", 10, 500, seed=-1)
-    assert isinstance(SuspensionSeat.__post_init__, object)
+    # the checks live in the constructor, not only in .replace: a seat built directly is refused alike
+    fields = {f: getattr(LINEAR, f) for f in LINEAR.__dataclass_fields__ if LINEAR.__dataclass_fields__[f].init}
+    with pytest.raises(InputError, match="friction_force must be a finite number >= 0"):
+        SuspensionSeat(**(fields | {"friction_force": float("nan")}))
 
 
 def test_cli_bad_input_exit_2(tmp_path, capsys):

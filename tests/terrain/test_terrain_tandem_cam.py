@@ -153,7 +153,19 @@ def test_long_waves_pass_with_the_gain_cos_pi_n_ls():
     bound = _conjugate(np.max(np.abs(np.gradient(road(xs), xs)))) + 1e-6
     assert bound < 1e-4  # m, against a 0.1 m road: the filter is the linear one
     assert np.all(off >= -1e-6) and np.all(off <= bound)
-    assert 1 - G[0] == pytest.approx(1 - np.cos(np.pi * CAM.l_s / 4.0))  # 0.6 % at 4 m
+    # the gain is the average of two points l_s apart (eq. 3), evaluated on the road itself
+    two_points = 0.5 * (road(xs - CAM.l_s / 2) + road(xs + CAM.l_s / 2))
+    np.testing.assert_allclose(two_points, ref, rtol=0, atol=1e-12)
+    # the 4 m wave's gain fitted from the cams' ride w (least squares on the five waves, ends cut):
+    # its attenuation, 0.6 %, against 1 − cos(π l_s/λ); measured 6e-5 relative (leakage between the
+    # waves over the 50 m window and the conjugate offset), 2e-3 allowed
+    m = (xs > 5.0) & (xs < 55.0)
+    basis = [np.ones(m.sum())] + [f(2 * np.pi * xs[m] / L + p) for L, p in zip(lam, ph, strict=True)
+                                  for f in (np.sin, np.cos)]
+    c, *_ = np.linalg.lstsq(np.column_stack(basis), w[m], rcond=None)
+    gain_4m = float(np.hypot(c[1], c[2]) / amp[0])
+    assert 1 - gain_4m == pytest.approx(1 - np.cos(np.pi * CAM.l_s / 4.0), rel=2e-3)
+    assert 1 - gain_4m == pytest.approx(0.0061, abs=1e-4)  # 0.6 % at 4 m
 
 
 def test_bad_cams_are_refused():

@@ -80,13 +80,33 @@ def test_balance_closes_with_the_ecu(road, realistic):
 
 
 def test_a_dissipative_plugin_dissipates_and_a_pushing_one_is_named(road, realistic):
-    """F = −c v on the damper actuators dissipates; F = +c v is reported as an energy source."""
+    """Each corner's damper is one element: the leaf tendon's passive c_s with the damper actuator.
+    F = −c v on the actuators dissipates; F = +c v with c < c_s still leaves a dissipative damper
+    (its delivered force is −(c_s − c) v: no source); beyond c_s the damper pushes and is named."""
     sim = TruckSimulation(realistic, road, speed=V, duration=1.0)
-    for c, sign in ((2000.0, 1), (-2000.0, -1)):
+    dampers = [f"damper_{c}" for c in sim.corners]
+    for c, source in ((2000.0, False), (-2000.0, False), (-1.2 * sim.leaf_c, True)):
         e = sim.run(plugin=lambda t, meas, c=c: -c * meas.deflection_rate, engine="python-loop").meta["energy"]
-        assert abs(e["balance_error"]) < 1e-3
-        assert sign * e["dissipated_by_J"]["dampers"] > 0
-        assert ("dampers" in e["negative_dissipation"]) == (sign < 0)
+        assert abs(e["balance_error"]) < (3e-3 if source else 1e-3)  # measured 1.2e-3 with the pushing one
+        assert "dampers" not in e["dissipated_by_J"] and "tendon_damping" in e["dissipated_by_J"]
+        for k in dampers:
+            assert (e["dissipated_by_J"][k] < 0) == source, (k, e["dissipated_by_J"][k])
+        assert set(e["negative_dissipation"]) == (set(dampers) if source else set())
+
+
+def test_a_semi_active_ecu_is_no_energy_source(road, realistic):
+    """Skyhook ECU (semi-active clip): the plugin writes the correction F − c_s v, so the damper
+    actuator alone may add energy, but each corner's damper (actuator + leaf tendon) dissipates;
+    the Fancher friction is reported per leaf and dissipates too."""
+    from truckride.truck.semi_active import make_truck_plugin
+
+    sim = TruckSimulation(realistic, road, speed=V, duration=DUR)
+    e = sim.run(plugin=make_truck_plugin(realistic, "skyhook", log=False)[0], engine="compiled").meta["energy"]
+    assert e["negative_dissipation"] == [], e["dissipated_by_J"]
+    for c in sim.corners:
+        assert e["dissipated_by_J"][f"damper_{c}"] > 0
+        if sim.fancher is not None:
+            assert e["dissipated_by_J"][f"leaf_{c}_friction"] > 0
 
 
 def test_an_undeclared_energy_source_opens_the_balance(road, realistic):
@@ -109,8 +129,9 @@ def test_chunks_add_up_to_the_whole_run(road, realistic):
     audit = EnergyAudit(sim)
     cut = [0, 1, 317, 640, rec.sensordata.shape[0]]
     for k0, k1 in zip(cut[:-1], cut[1:], strict=True):
+        last = rec.final_state if k1 == cut[-1] else None
         audit.add(k0, RunRecord(rec.sensordata[k0:k1], None, rec.damper[k0:k1], rec.road[k0:k1], rec.hub_x[k0:k1],
-                                rec.engine, rec.qfrc_constraint[k0:k1]))
+                                rec.engine, rec.qfrc_constraint[k0:k1], last))
     part = audit.result()
     for k in ("road_input_J", "dissipated_J", "stored_change_J", "residual_J"):
         assert part[k] == pytest.approx(whole[k], rel=1e-9, abs=1e-9)

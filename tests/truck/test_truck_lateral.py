@@ -13,7 +13,10 @@ Physics references, each with its tolerance:
   leaves ``s`` = rail spacing apart and the anti-roll rate), from the passive forces; **tire roll
   stiffness** of the standing truck: K_t = 2 k_t,side (t/2)² + 2 k_y,side h_c² (vertical tire
   rates ``t`` = track apart, and the lateral springs at the contact points h_c below the hinge),
-  from the actuator forces.  Central differences (ε = 1e-6) of linear forces: rtol 1e-6.
+  from the actuator forces.  Central differences (ε = 1e-6) of linear forces: rtol 1e-6 for K_s;
+  rtol 5e-5 for K_t (measured 1.0e-5 front, 3.4e-6 rear: the closed form takes the contact points
+  at their unloaded places, the static tire deflections move them by millimetres against
+  h_c ≈ 0.85 m and t/2 ≈ 1 m).
 * **Lateral tire spring** (standing tires): a lateral shift δ of the whole truck changes each
   side's lateral tire force by −k_y,side δ (k_y × tires per side): rtol 1e-6; its moment about the
   axle's roll hinge is F_y (z_hinge − z_contact): rtol 1e-9.
@@ -153,8 +156,9 @@ def test_suspension_and_tire_roll_stiffness(standing, axle):
     W = d0.actuator_force[acts[:2]]
     e = d0.xanchor[jr.id][2] - np.array([d0.site_xpos[m.site(f"axle_{axle}_{sd}_hub").id][2] for sd in "LR"])
     K_t -= float(W @ e)
-    # the static deflections move the contact points by mm against h_c ≈ 0.85 m and t/2 ≈ 1 m
-    assert K == pytest.approx(K_t, rel=2e-3)
+    # the static deflections move the contact points by mm against h_c ≈ 0.85 m and t/2 ≈ 1 m:
+    # measured 1.0e-5 (front) and 3.4e-6 (rear); 5e-5 leaves a factor 5
+    assert K == pytest.approx(K_t, rel=5e-5)
 
 
 def test_lateral_tire_spring(standing):
@@ -226,7 +230,10 @@ def test_rolling_tires_drift_on_their_slip():
     v_cf = s1 * A * np.exp(s1 * t) + s2 * B * np.exp(s2 * t)
     w = t > 2.0
     assert vy[w].mean() == pytest.approx(v_cf[w].mean(), rel=1e-2)
-    assert M == pytest.approx(18000 + 75, rel=0.02)  # the whole truck and its driver drift
+    # the whole truck and its driver drift: every mass of the parameter set, the 80 kg driver included
+    # (a missing driver would be 4e-3 off; the sum is exact up to rounding)
+    assert M == pytest.approx(REAL.sprung_mass + REAL.unsprung_mass + REAL.driver.build().total_mass, rel=1e-12)
+    assert REAL.driver.build().total_mass == pytest.approx(80.0)
 
 
 def test_engines_agree_with_lateral_freedom():

@@ -80,7 +80,7 @@ def test_report_files(tmp_path):
     run = run_checks(out_dir=tmp_path, checks=_checks(_ok, _bad, _skip))
     data = write_report(run, tmp_path)
     md = (tmp_path / "index.md").read_text(encoding="utf-8")
-    assert "| one equals one | 1 - | == 1 | arithmetic | ✅ pass |" in md
+    assert "| one equals one | validation | 1 - | == 1 | arithmetic | ✅ pass |" in md
     assert "not available yet: the widget module is not in the code base yet" in md
     on_disk = json.loads((tmp_path / "results.json").read_text())
     assert on_disk == data and on_disk["ok"] is False

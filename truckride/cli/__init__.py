@@ -38,11 +38,19 @@ def build_parser() -> Parser:
     return parser
 
 
+#: subcommands that never load MuJoCo (they keep their start-up free of it)
+_NO_MUJOCO = frozenset({"road", "road-classify", "comfort", "damper-loop", "demo"})
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         check_outputs(args)  # every declared output path, before any work
+        if args._subcommand not in _NO_MUJOCO and args._subcommand != "drive":  # drive: after its GL choice
+            from truckride.cli._common import quiet_mujoco_log
+
+            quiet_mujoco_log()  # MuJoCo's warnings into memory: no MUJOCO_LOG.TXT in the user's folder
         rc = args.func(args)
     except (TruckrideError, InputError) as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__

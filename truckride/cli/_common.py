@@ -28,7 +28,8 @@ from truckride.errors import InputError
 
 __all__ = ["Parser", "add_output_flags", "emit", "kmh", "positive_float", "positive_int", "non_negative_int",
            "check_plot_path", "KMH", "seed", "bounded_float", "bounded_int", "output_file", "output_folder",
-           "check_outputs", "check_size", "memory_limit", "progress_enabled", "MAX_BYTES", "vehicle_params"]
+           "check_outputs", "check_size", "memory_limit", "progress_enabled", "MAX_BYTES", "vehicle_params",
+           "quiet_mujoco_log", "MUJOCO_MESSAGES"]
 
 KMH = 1.0 / 3.6  # m/s per km/h: the CLI is the only place km/h exists
 
@@ -260,3 +261,27 @@ def vehicle_params(spec: str):
     from truckride.params import load_params
 
     return load_params(spec)
+
+
+#: MuJoCo's last warnings of this process (at most 100), kept by :func:`quiet_mujoco_log` instead of
+#: MuJoCo's default handler, which prints them to stderr and appends them to ``MUJOCO_LOG.TXT`` in
+#: the current folder
+MUJOCO_MESSAGES: list[str] = []
+
+
+def _keep_mujoco_warning(text: str) -> None:
+    if len(MUJOCO_MESSAGES) >= 100:
+        del MUJOCO_MESSAGES[0]
+    MUJOCO_MESSAGES.append(str(text))
+
+
+def quiet_mujoco_log() -> None:
+    """Route MuJoCo's warnings into :data:`MUJOCO_MESSAGES`: no ``MUJOCO_LOG.TXT`` in the user's folder
+    and no raw warning lines on stderr (issue 24, item 20).  The simulation still sees every
+    instability through ``mjData.warning`` and reports it in one line.  Import mujoco only after
+    :func:`truckride.render.select_gl_backend` where a video is rendered.  A handler already
+    installed (by a script) is left as it is."""
+    import mujoco
+
+    if mujoco.get_mju_user_warning() is None:
+        mujoco.set_mju_user_warning(_keep_mujoco_warning)

@@ -7,7 +7,7 @@ error, not a silent choice). Without a time column ``--fs`` is required. Every o
 column is an acceleration [m/s²] evaluated on its own; ``--axis`` gives one axis for all
 columns or a comma-separated list, one per column.
 
-A CSV written by truckride (``Signals.to_csv``) names its units in a ``# units:`` comment line:
+A CSV written by truckride (``Signals.to_csv``) names its units in its header (``seat_acc_z [m/s^2]``; older files: a ``# units:`` comment line):
 columns whose unit is not an acceleration (m/s², rad/s²), such as road displacements or forces,
 are skipped and listed. ``--columns a,b,...`` chooses the columns; naming one that is not an
 acceleration is an error.
@@ -28,6 +28,9 @@ _TIME_NAMES = {"t", "time", "time_s", "t_s", "t [s]", "time [s]"}
 _FS_RTOL = 1e-3
 #: units of an acceleration column (translational, rotational)
 _ACC_UNITS = {"m/s^2", "m/s²", "m s^-2", "rad/s^2", "rad/s²"}
+#: the largest |acceleration| evaluated [m/s², rad/s²]: 10^5 g is far beyond any vibration record, and
+#: the metrics square it (r.m.s.) and raise it to the 4th power (VDV), which must stay finite
+MAX_ABS_ACC = 1e6
 
 
 def register(subparsers) -> None:
@@ -122,6 +125,11 @@ def run(args):
     if args.tau > n / fs:
         raise InputError(f"--tau {args.tau:g} s is longer than the record ({n / fs:.3g} s); the running r.m.s. "
                          "(MTVV) needs tau <= the record's length")
+    for name, a in cols.items():  # before any metric squares it: no overflow warnings, one line
+        peak = float(np.max(np.abs(a)))
+        if peak > MAX_ABS_ACC:
+            raise InputError(f"column {name!r} of {str(args.csv)!r} holds |a| = {peak:.3g}; allowed: at most "
+                             f"{MAX_ABS_ACC:g} m/s^2 (or rad/s^2) — is it an acceleration in SI units?")
     axes = _axes(args.axis, list(cols))
     reports = {
         name: evaluate(a, fs, axis=axes[name], weighting=args.weighting, posture=args.posture, location=args.location, tau=args.tau)

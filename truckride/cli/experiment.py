@@ -159,6 +159,8 @@ def table_cmd(args) -> dict:
         parent = Path(args.csv).parent if str(Path(args.csv).parent) else Path(".")
         if not parent.is_dir():
             raise InputError(f"output folder {str(parent)!r} for the CSV does not exist")
+        if Path(args.csv).is_dir():
+            raise InputError(f"--csv {args.csv!r} is a folder; allowed: a file name (FILE.csv)")
     t = read_table(args.dir, all_rows=args.all)
     if t is None:
         raise InputError(f"folder {args.dir!r} has no finished run yet")
@@ -208,8 +210,13 @@ def _write_csv(t, path):
         if pa.types.is_list(col.type):
             col = pa.array(["; ".join(v or []) for v in col.to_pylist()], type=pa.string())
         cols[name] = col
-    with atomic_write(path, "wb") as fh:
-        pacsv.write_csv(pa.table(cols), fh)
+    try:
+        with atomic_write(path, "wb") as fh:
+            pacsv.write_csv(pa.table(cols), fh)
+    except OSError as exc:  # the OS names our temporary file; the user gave only the CSV's name
+        from truckride.errors import InputError
+
+        raise InputError(f"cannot write --csv {str(path)!r}: {exc.strerror or type(exc).__name__}") from None
 
 
 def report_cmd(args) -> dict:

@@ -2,7 +2,7 @@
 
 Examples::
 
-    truckride learn --out out/learn                      # default budget (400 evaluations, ~7 min)
+    truckride learn --out out/learn                      # default budget (400 evaluations: 50 generations, ~1 min each)
     truckride learn --out out/learn --budget 80 --workers 2 --no-compare
     truckride learn --out out/learn --compare-only out/learn/policy.json
 
@@ -14,9 +14,7 @@ roads of classes B, C, D at 50 and 80 km/h).
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from truckride.cli._common import emit, positive_int
+from truckride.cli._common import emit, positive_int, seed
 
 __all__ = ["register", "run"]
 
@@ -31,7 +29,7 @@ def register(subparsers) -> None:
                    help="candidate evaluations (default 400: 50 generations of 8, each on 2 random roads)")
     p.add_argument("--workers", type=positive_int, default=2, help="threads of the batch engine (default 2)")
     p.add_argument("--params", default="realistic", help="parameter set: realistic, thesis or a TOML file")
-    p.add_argument("--seed", type=int, default=1, help="seed of CMA-ES and of the training roads")
+    p.add_argument("--seed", type=seed, default=1, help="seed of CMA-ES and of the training roads (0 to 2^32 - 1; default 1)")
     p.add_argument("--no-compare", action="store_true", help="skip the held-out comparison")
     p.add_argument("--compare-only", metavar="POLICY.json", help="no training: compare this policy file")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -39,14 +37,12 @@ def register(subparsers) -> None:
 
 
 def run(args) -> dict:
-    from truckride.env.learn import TRAIN_DEFAULTS, compare, train
+    from truckride.env.learn import TRAIN_DEFAULTS, _check_out, compare, train
     from truckride.env.policy import LinearPolicy
     from truckride.errors import InputError
     from truckride.params import load_params
 
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {str(out)!r} exists and is not a folder")
+    out = _check_out(args.out)  # nothing is created before the first result is written
     params = load_params(args.params)
     quiet = getattr(args, "json", False)
     say = None if quiet else (lambda s: print(s, flush=True))

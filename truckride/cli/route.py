@@ -74,10 +74,12 @@ def run(args) -> dict:
     result = res.to_dict()
     text = res.summary()
     if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
+        from truckride._io import begin_output_folder, write_manifest
+
+        out = begin_output_folder(args.out)  # created only now: a refused route leaves no folder
         files = _write_outputs(result, out)
-        result["files"] = [str(f) for f in files]
-        text += f"\nwrote {len(files)} files to {out}"
+        write_manifest(out, files, extra={"kind": "route"})  # last: every output folder has one (README)
+        result["files"] = [str(f) for f in files] + [str(out / "manifest.json")]
+        text += f"\nwrote {len(files)} files and manifest.json to {out}"
     emit(args, result, text)
     return result

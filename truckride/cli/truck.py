@@ -55,6 +55,11 @@ MAX_DURATION = 36000.0
 MAX_SEGMENTS = 40
 #: bytes recorded per control period (1 ms) of a drive held in memory: ~150 channels of float64, the video trace
 _BYTES_PER_STEP = 2400
+#: default daily exposure of a drive without obstacles [h] (ISO 2631-5 S_ed): the record repeated all day
+EXPOSURE_HOURS = 8.0
+#: default number of times a day a drive's obstacles are met (ISO 2631-5 S_ed with --event): a day of
+#: town deliveries over speed humps (an assumption of this package, stated in the report)
+EVENTS_PER_DAY = 100.0
 #: default run-in [s] (a drive shorter than 4 RUN_IN skips a quarter of its length instead)
 RUN_IN = 2.0
 #: the shortest evaluated span (duration - run-in) [s]: ISO 2631-1 metrics need some seconds of record
@@ -92,10 +97,15 @@ def register(subparsers) -> None:
                    help="longitudinal tire forces F_x = -F_z0 x slope of the road the tires follow (excites "
                         "the axles' wind-up); default: on with an enveloping tire (cam, radial)")
     p.add_argument("--exposure-hours", type=bounded_float("daily exposure", 0.0, 24.0, lo_open=True, unit="h"),
-                   default=8.0, help="daily exposure for the ISO 2631-5 dose S_ed (default 8 h)")
+                   default=None, help=f"daily exposure for the ISO 2631-5 dose S_ed: the evaluated record repeated "
+                   f"for this many hours a day (default {EXPOSURE_HOURS:g} h without --event)")
+    p.add_argument("--events-per-day", type=bounded_float("events per day", 0.0, 1e5, lo_open=True), default=None,
+                   metavar="N", help=f"with --event: how many times a day the driver meets the record's obstacles; "
+                   f"the ISO 2631-5 dose counts the evaluated record N times a day (default {EVENTS_PER_DAY:g})")
     p.add_argument("--params", default="realistic", help="parameter set: realistic, thesis or a TOML file")
-    p.add_argument("--segments", type=bounded_int("the number of frame segments", 2, MAX_SEGMENTS), default=None,
-                   help=f"frame segments (default 10, at most {MAX_SEGMENTS})")
+    p.add_argument("--segments", type=bounded_int("the number of frame segments", 1, MAX_SEGMENTS), default=None,
+                   help=f"frame segments (default 10, at most {MAX_SEGMENTS}; 1: a rigid frame, the thesis's "
+                   "comparison case)")
     p.add_argument("--timestep", type=positive_float, default=None, metavar="S",
                    help="physics step [s] (default: chosen from the linearised truck, the largest divisor of the "
                    "1 ms control period that keeps it stable with a 1.25x margin and its modes to 80 Hz accurate)")
@@ -103,8 +113,11 @@ def register(subparsers) -> None:
     p.add_argument("--video", metavar="FILE.mp4", help="render an offscreen video of the run")
     p.add_argument("--fps", type=_fps, default=25.0, help="video frame rate [Hz] (default 25; divides 1000)")
     p.add_argument("--exaggerate", type=positive_float, default=1.0, help="frame bending exaggeration in the video")
+    p.add_argument("--video-overlay", action=argparse.BooleanOptionalAction, default=True,
+                   help="draw time, speed and the seat's running a_w and a legend into the video (default on)")
     p.add_argument("--controller", metavar="NAME", help="semi-active controller at each corner (e.g. skyhook; "
-                   "passive = the built-in damper through the ECU)")
+                   "passive = the built-in damper through the ECU; policy:FILE = a linear policy written by "
+                   "truckride learn)")
     p.add_argument("--damper", default="ideal", help="damper model with --controller: ideal, onoff, spencer, boucwen")
     p.add_argument("--controller-param", action="append", default=[], metavar="KEY=VALUE",
                    help="override a controller parameter (SI, every axle); repeatable")
@@ -181,6 +194,28 @@ def _make_plugin(args, params):
                              log=not _streamed(args))
 
 
+def _daily_exposure(args, events) -> dict:
+    """``shock_dose``'s daily keyword: ``exposure_time`` [s] (the record repeated for --exposure-hours)
+    or, with obstacles, ``repeats`` (--events-per-day, default :data:`EVENTS_PER_DAY`)."""
+    from truckride.errors import InputError
+
+    if args.events_per_day is not None and not events:
+        raise InputError(f"--events-per-day {args.events_per_day:g} needs --event (it counts the obstacles a day); "
+                         "without obstacles give --exposure-hours")
+    if args.events_per_day is not None and args.exposure_hours is not None:
+        raise InputError("give either --events-per-day (obstacles a day) or --exposure-hours (hours of this ride "
+                         "a day), not both")
+    if events and args.exposure_hours is None:
+        return {"repeats": args.events_per_day if args.events_per_day is not None else EVENTS_PER_DAY}
+    return {"exposure_time": (args.exposure_hours if args.exposure_hours is not None else EXPOSURE_HOURS) * 3600.0}
+
+
+def _front_axle_stations(params, speed: float, duration: float) -> tuple[float, float]:
+    from truckride.truck.drive import front_axle_stations
+
+    return front_axle_stations(params, speed, duration)
+
+
 def _streamed(args) -> bool:
     return bool(getattr(args, "stream", False)) or args.duration > STREAM_ABOVE
 
@@ -190,11 +225,14 @@ def run(args) -> dict:
     from truckride.terrain import parse_event
 
     events = [parse_event(e) for e in args.event]  # bad specs fail before any work
+    if not _streamed(args):
+        _daily_exposure(args, events)  # a contradictory dose option fails before the work too
     if _streamed(args):
         from truckride.errors import InputError
 
         for flag, bad in (("--video", args.video is not None), ("--compare-passive", args.compare_passive),
                           ("--plot", getattr(args, "plot", None) is not None), ("--event", bool(events)),
+                          ("--events-per-day", getattr(args, "events_per_day", None) is not None),
                           ("--tire patch/radial", args.tire in ("patch", "radial"))):
             if bad:
                 raise InputError(f"{flag} needs a drive of at most {STREAM_ABOVE:g} s without --stream "
@@ -205,6 +243,9 @@ def run(args) -> dict:
         from truckride.render import select_gl_backend
 
         gl_backend = select_gl_backend()  # before mujoco is first imported
+    from truckride.cli._common import quiet_mujoco_log
+
+    quiet_mujoco_log()  # no MUJOCO_LOG.TXT in the user's folder
     import numpy as np
 
     from truckride.cli._common import vehicle_params
@@ -217,6 +258,10 @@ def run(args) -> dict:
     params = vehicle_params(args.params)
     plugin, used = _make_plugin(args, params)
     road_class = normalize_class(args.road)
+    if events:  # an obstacle behind the start or past the end would silently never be hit
+        from truckride.terrain import check_reachable
+
+        check_reachable(events, *_front_axle_stations(params, args.speed, args.duration))
     # the library call a script uses (README): the same road, the same simulation
     drive_kw = {"road": road_class, "speed_kmh": args.speed * 3.6, "duration": args.duration, "seed": args.seed,
                 "segments": args.segments, "timestep": args.timestep, "events": events, "tire": args.tire,
@@ -269,10 +314,20 @@ def run(args) -> dict:
     from truckride.comfort.iso2631_5 import shock_dose
     from truckride.range_checks import truck_range_warnings
 
-    dose = shock_dose(ev["seat_acc_x"], ev["seat_acc_y"], ev["seat_acc_z"], ev.fs,
-                      exposure_time=args.exposure_hours * 3600.0)
-    result["seat_iso2631_5"] = dose.as_dict()
-    result["warnings"] = truck_range_warnings(ev, sim.params)
+    daily = _daily_exposure(args, events)
+    dose = shock_dose(ev["seat_acc_x"], ev["seat_acc_y"], ev["seat_acc_z"], ev.fs, **daily)
+    if "repeats" in daily:
+        assumption = (f"the {dose.measured_time:.3g} s record with its {len(events)} obstacle"
+                      f"{'s' if len(events) > 1 else ''} met {dose.repeats:g} times a day (--events-per-day"
+                      f"{'' if args.events_per_day is not None else ', default'}; the rest of the day not counted)")
+    else:
+        assumption = (f"the {dose.measured_time:.3g} s record repeated {dose.repeats:.4g} times a day = "
+                      f"{dose.exposure_time / 3600:g} h of this ride (--exposure-hours"
+                      f"{'' if args.exposure_hours is not None else ', default'}; a stationary road)")
+    result["seat_iso2631_5"] = dose.as_dict() | {"daily assumption": assumption}
+    from truckride.params.vehicle import vehicle_warnings
+
+    result["warnings"] = vehicle_warnings(params) + truck_range_warnings(ev, sim.params)
     energy = sig.meta.get("energy")
     if energy is not None:  # the run's energy balance (truckride.truck.energy), the whole run from rest
         result["energy"] = {k: energy[k] for k in ("road_input_J", "dissipated_J", "stored_change_J", "balance_error",
@@ -299,8 +354,11 @@ def run(args) -> dict:
     lines.append(f"  vibration total value a_v = {av:.3f} m/s^2: {', '.join(comfort_categories(av))}")
     tc = sim.timestep_choice
     lines.insert(1, f"time step {tc.timestep * 1e3:.4g} ms ({tc.source}: {tc.reason}); engine {sig.meta['engine']}")
-    lines.append(f"  MTVV z = {seat['seat_acc_z'].mtvv:.3f} m/s^2; ISO 2631-5 ({dose.edition}): "
-                 f"S_ed = {dose.s_ed:.3f} MPa over {args.exposure_hours:g} h, R = {dose.r:.2f}")
+    lines.append(f"  MTVV z = {seat['seat_acc_z'].mtvv:.3f} m/s^2")
+    lines.append(f"  ISO 2631-5 ({dose.edition}): S_ed = {dose.s_ed:.3f} MPa, {dose.s_ed_risk} risk "
+                 f"(< 0.5 low, > 0.8 MPa high); R = {dose.r:.2f}, {dose.r_risk} risk (< 0.8 low, > 1.2 high; "
+                 f"{dose.years} years of {dose.days_per_year:g} such days from age {dose.start_age:g})")
+    lines.append(f"    daily dose assumes {assumption}")
     if events:
         lines.append(f"obstacles: {'; '.join(e.spec for e in events)} (front axle starts at "
                      f"{result['events']['front_axle_start_m']:.1f} m along the road)")
@@ -329,7 +387,8 @@ def run(args) -> dict:
     if args.video:
         from truckride.truck.video import render_video
 
-        n = render_video(sim, args.video, fps=args.fps, exaggerate=args.exaggerate, progress=progress_enabled(args))
+        n = render_video(sim, args.video, fps=args.fps, exaggerate=args.exaggerate, progress=progress_enabled(args),
+                         signals=sig, run_in=args.run_in, overlay=args.video_overlay)
         result["video"] = {"file": args.video, "frames": n, "gl_backend": gl_backend}
         lines.append(f"wrote video {args.video} ({n} frames, GL back-end {gl_backend})")
         files.append(Path(args.video))
@@ -346,14 +405,16 @@ def _run_streamed(args) -> dict:
     """A drive of hours: periodic road, metrics streamed chunk by chunk (truckride.truck.longdrive)."""
     import sys
 
-    from truckride.cli._common import vehicle_params
+    from truckride.cli._common import quiet_mujoco_log, vehicle_params
     from truckride.comfort import total_value
     from truckride.comfort.iso2631 import comfort_categories
+    from truckride.params.vehicle import vehicle_warnings
     from truckride.terrain import close_period, generate_road, normalize_class, to_heightfield
     from truckride.truck.longdrive import drive_streamed
     from truckride.truck.options import BuildOptions
     from truckride.truck.simulate import TruckSimulation
 
+    quiet_mujoco_log()  # no MUJOCO_LOG.TXT in the user's folder
     params = vehicle_params(args.params)
     plugin, used = _make_plugin(args, params)
     road_class = normalize_class(args.road)
@@ -384,7 +445,7 @@ def _run_streamed(args) -> dict:
         "tire_model": sim.tire_model, "tire_fx": bool(sim.options.tire_fx),
         "tire_liftoff_fraction": res.tire_liftoff,
         "travel_peak_m": res.travel_peak,
-        "timestep": tc.to_dict(), "engine": res.engine, "warnings": res.warnings,
+        "timestep": tc.to_dict(), "engine": res.engine, "warnings": vehicle_warnings(params) + list(res.warnings),
         "streamed": {"road_period_m": float(road.x[-1] - road.x[0]), "weighting": "IIR (streaming)",
                      "records": res.files},
     }
@@ -402,7 +463,7 @@ def _run_streamed(args) -> dict:
     lines.append("vertical a_w (Wk) per body segment:")
     for ch, r in res.segments.items():
         lines.append(f"  {ch.replace('_acc_z', ''):14s} {r.a_w:.3f} m/s^2")
-    lines += [f"warning: {w}" for w in res.warnings]
+    lines += [f"warning: {w}" for w in result["warnings"]]
     if res.files:
         lines.append(f"wrote {', '.join(res.files)} (10 Hz block means of every channel)")
     if args.out:

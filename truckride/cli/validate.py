@@ -12,6 +12,7 @@ failed, skips listed), 1 when it did not, 2 on bad input.
 
 from __future__ import annotations
 
+import re
 import sys
 
 from truckride.cli._common import add_output_flags, emit, output_folder, progress_enabled
@@ -37,6 +38,23 @@ def register(subparsers) -> None:
     add_output_flags(p, plot=False)
     output_folder(p, "out")
     p.set_defaults(func=run)
+
+
+_NOT_COUNTED = re.compile(r"^\[SKIP\] (?P<row>.*?) — not available yet: NOT COUNTED \((?P<why>[^)]*)\): (?P<rest>.*)$")
+_SKIP = " — not available yet: "
+
+
+def clean_line(line: str) -> str:
+    """A check's result line as the command prints it: a row reported but not counted reads
+    ``[NOT COUNTED] group: name (why) — measured ... is within ...``, a check that could not run
+    ``[SKIP] group: name — not run: why`` (the rows themselves are the checks', unchanged)."""
+    m = _NOT_COUNTED.match(line)
+    if m:
+        return f"[NOT COUNTED] {m['row']} ({m['why']}) — {m['rest']}"
+    if line.startswith("[SKIP] ") and _SKIP in line:
+        row, _, why = line.partition(_SKIP)
+        return f"{row} — not run: {why}"
+    return line
 
 
 def run(args) -> int:
@@ -65,12 +83,13 @@ def run(args) -> int:
             bars[group].update(done - bars[group].n)
 
     def progress(line):
+        # a result is the command's output (stdout), printed as it comes; stderr holds only the bar
         if bars:
             from tqdm import tqdm
 
-            tqdm.write(line, file=sys.stderr)  # above the bar
+            tqdm.write(clean_line(line), file=sys.stdout)  # above the bar
         else:
-            print(line, file=sys.stderr, flush=True)
+            print(clean_line(line), file=sys.stdout, flush=True)
 
     try:
         vr = run_checks(quick=args.quick, out_dir=out, groups=args.group, progress=None if args.json else progress,
@@ -79,8 +98,7 @@ def run(args) -> int:
         for b in bars.values():
             b.close()
     data = write_report(vr, out) if out is not None else results_dict(vr)
-    # without --json the result lines were already printed (stderr) as the checks ran
-    lines = [r.line() for r in vr.results] if args.json else []
+    lines = []  # without --json the result lines were already printed (stdout) as the checks ran
     if vr.not_run:
         lines.append(f"not run ({'full run only' if args.quick else 'group filter'}): {len(vr.not_run)} check(s), "
                      "listed in the report")

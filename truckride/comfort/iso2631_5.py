@@ -195,6 +195,17 @@ class ShockDose:
     notes: tuple = field(default=())
 
     @property
+    def repeats(self) -> float:
+        """t_d/t_m: how many times a day the daily dose counts the measured record [-]."""
+        return self.exposure_time / self.measured_time
+
+    @property
+    def assumption(self) -> str:
+        """What the daily extrapolation assumes, in words."""
+        return (f"the {self.measured_time:.3g} s record repeated {self.repeats:.4g} times a day "
+                f"(t_d = {self.exposure_time / 3600:.3g} h of the same ride)")
+
+    @property
     def s_ed_risk(self) -> str:
         """'low' (S_ed < 0.5 MPa), 'moderate' or 'high' (> 0.8 MPa), Annex of [1] (informative)."""
         return "low" if self.s_ed < 0.5 else "high" if self.s_ed > 0.8 else "moderate"
@@ -221,6 +232,7 @@ class ShockDose:
             "start age (years)": self.start_age,
             "exposure years": self.years,
             "days per year": self.days_per_year,
+            "daily repetitions of the record": self.repeats,
         }
         return out
 
@@ -413,8 +425,9 @@ def shock_dose(
     ay,
     az,
     fs: float,
-    exposure_time: float,
+    exposure_time: float | None = None,
     *,
+    repeats: float | None = None,
     start_age: float = 20.0,
     years: int = 40,
     days_per_year: float = 240.0,
@@ -429,7 +442,11 @@ def shock_dose(
     fs : float
         Sampling rate [Hz], >= 160 Hz.
     exposure_time : float
-        t_d, daily exposure to this kind of ride [s] (for example 8 h = 28800 s).
+        t_d, daily exposure to this kind of ride [s] (for example 8 h = 28800 s): the record is
+        taken as repeated t_d/t_m times a day (a stationary ride).
+    repeats : float, optional
+        Instead of ``exposure_time``: how many times a day the record is met (a record of one
+        obstacle: the obstacles a day); t_d = repeats·t_m.  Exactly one of the two is given.
     start_age, years, days_per_year : float, int, float
         b [years], n [years], N [days/year] for factor R (see :func:`factor_r`).
 
@@ -454,7 +471,13 @@ def shock_dose(
     ('ISO 2631-5:2004', True, True)
     """
     fs = _check_fs(fs)
-    t_d = positive("daily exposure time", exposure_time, "s")
+    if (exposure_time is None) == (repeats is None):
+        raise InputError("shock_dose needs exactly one of exposure_time [s] (the day's exposure) and repeats "
+                         "(how many times a day the record is met)")
+    if repeats is not None:
+        repeats = positive("daily repeats of the record", repeats)
+    else:
+        t_d = positive("daily exposure time", exposure_time, "s")
     given = {k: v for k, v in zip(_AXES, (ax, ay, az), strict=True) if v is not None}
     if not given:
         raise InputError("shock_dose needs at least one of ax, ay, az")
@@ -467,6 +490,8 @@ def shock_dose(
         )
     n = sizes.pop()
     t_m = n / fs
+    if repeats is not None:
+        t_d = repeats * t_m
     d_k, n_peaks = {}, {}
     for k in _AXES:
         if k not in arrays:

@@ -19,14 +19,27 @@ Example
 Also here: :class:`GymnasiumEnv` (``truckride/TruckRide-v0`` when gymnasium is installed),
 :class:`VectorRide` (many trucks on ``mujoco.batch``), :class:`LinearPolicy` and
 :func:`policy_plugin` (a learned policy as a truck damper plugin).
+
+Gymnasium id: gymnasium >= 1.0 no longer reads plugin entry points, so the id is registered when
+this package is imported; ``gymnasium.make("truckride.env:truckride/TruckRide-v0")`` (gymnasium's
+``module:id`` form) imports it for you, in a fresh interpreter too.
+
+Rendering: nothing here renders, but ``dm_control.mujoco`` picks its OpenGL back-end when first
+imported and, with ``MUJOCO_GL`` unset, tries GLFW, which warns "DISPLAY missing" on a headless
+machine.  With neither ``MUJOCO_GL`` nor a display set, importing this package therefore sets
+``MUJOCO_GL`` to a headless back-end (:func:`truckride.render.select_gl_backend`: OSMesa or EGL;
+``disable`` when neither library exists); a user's own ``MUJOCO_GL`` is always kept.
 """
 
 from __future__ import annotations
 
+import os
+import sys
+
 from truckride.errors import InputError
 
 __all__ = ["load", "TASKS", "ENVIRONMENT_KWARGS", "GymnasiumEnv", "VectorRide", "LinearPolicy", "policy_plugin",
-           "GYM_ID"]
+           "GYM_ID", "check_kwargs"]
 
 #: Task names of :func:`load`.
 TASKS = ("ride",)
@@ -62,20 +75,47 @@ def load(task_name: str = "ride", task_kwargs: dict | None = None, environment_k
     from truckride.env.physics import TruckPhysics
     from truckride.env.ride import Ride
 
-    if task_name not in TASKS:
+    if not isinstance(task_name, str) or task_name not in TASKS:
         raise InputError(f"unknown task {task_name!r}; choose one of: {', '.join(TASKS)}")
-    ekw = dict(environment_kwargs or {})
+    tkw = check_kwargs("task_kwargs", task_kwargs)
+    ekw = check_kwargs("environment_kwargs", environment_kwargs)
     bad = sorted(set(ekw) - set(ENVIRONMENT_KWARGS))
     if bad:
         raise InputError(f"unknown environment argument(s) {', '.join(map(repr, bad))}; "
                          f"allowed: {', '.join(ENVIRONMENT_KWARGS)}")
-    task = Ride(**dict(task_kwargs or {}))
+    task = Ride(**tkw)
     init = task.initial_setup()
     physics = TruckPhysics.from_setup(init, task.dampers, task._make_sensors(0))
     # legacy_step=False: plain mj_step, as every truckride engine steps (the legacy step's extra
     # mj_step1 would refresh the position sensors after integration)
     return control.Environment(physics, task, n_sub_steps=task.action_repeat, legacy_step=False,
                                flat_observation=bool(ekw.get("flat_observation", False)))
+
+
+def check_kwargs(name: str, kw) -> dict:
+    """``kw`` (None or a dict with string keys) as a new dict, else InputError naming ``name``."""
+    if kw is None:
+        return {}
+    if not isinstance(kw, dict) or not all(isinstance(k, str) for k in kw):
+        raise InputError(f"{name} must be a dict of argument name -> value (or None), got {kw!r}")
+    return dict(kw)
+
+
+def _headless_gl(environ=None) -> str | None:
+    """Set ``MUJOCO_GL`` to a headless back-end where none is set and no display exists (module
+    docstring); returns the value set, or None when nothing was changed."""
+    env = os.environ if environ is None else environ
+    if env.get("MUJOCO_GL") or env.get("DISPLAY") or env.get("WAYLAND_DISPLAY") or not sys.platform.startswith("linux"):
+        return None
+    if environ is None and "dm_control._render" in sys.modules:  # already chosen in this process
+        return None
+    from truckride.render import GLBackendError, select_gl_backend
+
+    try:
+        return select_gl_backend(env)
+    except GLBackendError:
+        env["MUJOCO_GL"] = "disable"
+        return "disable"
 
 
 def __getattr__(name):  # the heavier parts load on first use
@@ -95,6 +135,7 @@ def __getattr__(name):  # the heavier parts load on first use
 
 
 def _register_gymnasium() -> None:
+    """Register :data:`GYM_ID` with gymnasium if it is installed (cheap: the entry point is a string)."""
     try:
         import gymnasium
     except ImportError:
@@ -103,4 +144,5 @@ def _register_gymnasium() -> None:
         gymnasium.register(id=GYM_ID, entry_point="truckride.env.gym:GymnasiumEnv")
 
 
+_headless_gl()
 _register_gymnasium()

@@ -4,8 +4,13 @@
 dict flattened in its order (a ``Box`` of float64, keys and slices in :attr:`GymnasiumEnv.obs_layout`),
 the action a ``Box(0, 1, (n_corners,))``.  ``reset(seed=s)`` reseeds the task's episode draws
 (road class, speed, road seed, sensor seed).  An episode's end is a time limit (the road is
-driven): ``truncated=True``, ``terminated=False``.  Registered as ``truckride/TruckRide-v0``
-(``gymnasium.make("truckride/TruckRide-v0")`` after ``import truckride.env``).
+driven): ``truncated=True``, ``terminated=False``.  Registered as ``truckride/TruckRide-v0``:
+``gymnasium.make("truckride.env:truckride/TruckRide-v0")`` in a fresh interpreter (gymnasium >= 1.0
+reads no plugin entry points; its ``module:id`` form imports the module), or
+``gymnasium.make("truckride/TruckRide-v0")`` once ``truckride.env`` is imported.
+
+``reset`` returns ``info`` with the episode's scenario, units in the key names:
+``road_class``, ``speed_m_s``, ``speed_kmh``, ``road_seed``, ``sensor_seed``.
 """
 
 from __future__ import annotations
@@ -31,9 +36,9 @@ class GymnasiumEnv(gymnasium.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, task: str = "ride", task_kwargs: dict | None = None):
-        from truckride.env import load
+        from truckride.env import check_kwargs, load
 
-        self._kw = dict(task_kwargs or {})
+        self._kw = check_kwargs("task_kwargs", task_kwargs)
         self.env = load(task, task_kwargs=self._kw)
         spec = self.env.observation_spec()
         self.obs_layout = {}
@@ -59,7 +64,10 @@ class GymnasiumEnv(gymnasium.Env):
         if seed is not None:
             self.env.task._random = np.random.RandomState(int(seed) % 2**32)
         ts = self.env.reset()
-        return self._flat(ts.observation), {"scenario": dict(self.env.task.scenario)}
+        sc = self.env.task.scenario
+        return self._flat(ts.observation), {"road_class": sc["road_class"], "speed_m_s": float(sc["speed"]),
+                                            "speed_kmh": float(sc["speed"]) * 3.6, "road_seed": sc["road_seed"],
+                                            "sensor_seed": sc["sensor_seed"]}
 
     def step(self, action):
         ts = self.env.step(np.asarray(action, dtype=np.float64))

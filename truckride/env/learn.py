@@ -11,11 +11,16 @@ per generation uniform in 40–90 km/h; all candidates of a generation on the sa
 random numbers), each divided by the passive truck's on the same road, averaged:
 ``J = mean_r a_v(θ, r) / a_v(passive, r)`` (< 1: better than passive).  a_v from the seat x, y,
 z accelerations weighted Wd, Wd, Wk after a 0.5 s run-in, k = 1 (ISO 2631-1 comfort).  All
-candidates × roads of a generation run together on the batch engine
-(:func:`~truckride.truck.engines.run_batch_setups`, one vectorised plugin call per period).
+candidates × roads of a generation and the passive truck on each road run together on
+:class:`~truckride.env.vector.VectorRide` (``mujoco.batch``, one vectorised policy evaluation per
+period), which steps every truck the environment steps — the default truck's Fancher leaves and
+load-scaled tire springs included (the batch engine runs those only with a compiled plugin, and the
+policy has none).  a_v there is the environment's streamed weighting (:func:`_av_fleet`).
 
 Held-out evaluation (:func:`compare`): road seeds ≥ 10⁹ (training seeds are < 10⁶), classes and
-speeds listed, every controller on the same roads with the Python loop.
+speeds listed, every controller on the same roads (``TruckSimulation.run``, engine ``auto``: the
+compiled engine for the thesis laws, the Python loop for the policy; a_w after ``run_in`` from the
+recorded signals, :func:`ride_metrics`).
 """
 
 from __future__ import annotations
@@ -27,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from truckride.env.policy import FEATURES, LinearPolicy, PolicyPlugin
+from truckride.env.policy import FEATURES, LinearPolicy
 from truckride.errors import InputError
 
 __all__ = ["train", "ride_metrics", "compare", "TRAIN_DEFAULTS", "COMPARE_CONTROLLERS"]
@@ -52,30 +57,89 @@ def ride_metrics(sig, run_in: float, corners) -> dict:
     return {"a_w_x": aw["x"], "a_w_y": aw["y"], "a_w_z": aw["z"], "a_v": av, "tire_dlc": dlc, "travel_rms_m": trav}
 
 
-def _setups(params, roads, speed, duration, timestep):
-    from truckride.env.ride import build_road
-    from truckride.truck.options import BuildOptions
-    from truckride.truck.setup import TruckSetup
+def _av_fleet(params, roads, speed, o, thetas, nthread):
+    """a_v of each θ on each road (candidates × roads) and of the passive truck on each road, all
+    trucks of the generation stepped together by :class:`~truckride.env.vector.VectorRide`.
 
-    return [TruckSetup(params, build_road(params, c, speed, duration, s), speed=speed, duration=duration,
-                       options=BuildOptions(timestep=timestep)) for c, s in roads]
+    The fleet steps any truck the environment steps (the Fancher leaves' friction after every
+    physics step, the load-scaled tire springs after every period), which the batch engine does
+    only for plugins with a compiled form; truck i drives road ``i % n_roads`` with candidate
+    ``i // n_roads``, the last ``n_roads`` trucks with the passive command.  a_v: the streamed
+    ISO 2631-1 weighting of the environment's reward (Wd, Wd, Wk, k = 1; filters from t = 0, the
+    mean of the periods after ``run_in``): ``a_v² = −mean(reward)``.
+    """
+    from truckride.env.vector import VectorRide
+
+    nr, ncand = len(roads), len(thetas)
+    n = (ncand + 1) * nr
+    vec = VectorRide(n, {"params": params, "duration": o["duration"], "speed": speed}, nthread=nthread)
+    obs = vec.reset([{"road_class": c, "speed": speed, "road_seed": s, "sensor_seed": 0} for c, s in roads] * (ncand + 1))
+    d, nc = vec.dampers, len(vec.corners)
+    th = np.concatenate([np.repeat(np.asarray(thetas, dtype=float), nr, axis=0),
+                         np.zeros((nr, *np.shape(thetas)[1:]))])  # (n, n_axles, n_features)
+    theta_c = th[np.repeat(np.arange(n), nc), d.axle_index]
+    passive = np.repeat(np.arange(n) >= ncand * nr, nc)
+    u_passive = vec.passive_action.ravel()[passive]
+    k_in = int(round(o["run_in"] / vec.task.control_period))
+    acc, cnt, done = np.zeros(n), 0, False
+    while not done:
+        u = LinearPolicy.command(theta_c, d.c_s, d.c_min, d.span, *(obs[f].ravel() for f in FEATURES))
+        u[passive] = u_passive
+        obs, r, done = vec.step(u.reshape(n, nc))
+        if vec.k > k_in:
+            acc -= r
+            cnt += 1
+    av = np.sqrt(acc / max(cnt, 1))
+    return av[:ncand * nr].reshape(ncand, nr), av[ncand * nr:]
 
 
-def _av_batch(params, roads, speed, o, timestep, thetas, nthread):
-    """a_v of each θ on each road (candidates × roads) and of the passive truck on each road."""
-    from truckride.truck.engines import run_batch_setups
+def _check_options(o: dict) -> None:
+    """The training options (:data:`TRAIN_DEFAULTS`), one line per bad value."""
+    from truckride._validate import in_range
+    from truckride.env.ride import MAX_SPEED, check_episode_size
+    from truckride.terrain import normalize_class
 
-    nr = len(roads)
-    ncand = len(thetas)
-    setups = _setups(params, roads * ncand, speed, o["duration"], timestep)
-    th = np.repeat(np.asarray(thetas), nr, axis=0)  # truck i = candidate i // nr, road i % nr
-    sigs = run_batch_setups(setups, PolicyPlugin(None, params, thetas=th), nthread=nthread, leaf_forces=False)
-    corners = setups[0].corners
-    av = np.array([ride_metrics(s, o["run_in"], corners)["a_v"] for s in sigs]).reshape(ncand, nr)
-    ref = run_batch_setups(_setups(params, roads, speed, o["duration"], timestep), None, nthread=nthread,
-                           leaf_forces=False)
-    av0 = np.array([ride_metrics(s, o["run_in"], corners)["a_v"] for s in ref])
-    return av, av0
+    def integer(name, lo, hi):
+        v = o[name]
+        if isinstance(v, bool) or not isinstance(v, int | np.integer) or not lo <= v <= hi:
+            raise InputError(f"{name} must be an integer from {lo} to {hi}, got {v!r}")
+
+    integer("seed", 0, 2**32 - 1)
+    integer("popsize", 2, 1000)
+    integer("roads_per_gen", 1, 100)
+    if isinstance(o["budget"], bool) or not isinstance(o["budget"], int) or o["budget"] < o["popsize"]:
+        raise InputError(f"budget must be an integer >= popsize = {o['popsize']}, got {o['budget']!r}")
+    if o["budget"] > 1_000_000:
+        raise InputError(f"budget must be at most 1000000 candidate evaluations, got {o['budget']}")
+    o["duration"] = in_range("duration", o["duration"], 0.0, 600.0, "s", closed=False)
+    o["run_in"] = in_range("run_in", o["run_in"], 0.0, o["duration"], "s", closed=False) if o["run_in"] else 0.0
+    o["sigma0"] = in_range("sigma0", o["sigma0"], 0.0, 5.0, closed=False)
+    if isinstance(o["classes"], str) or not isinstance(o["classes"], list | tuple) or not o["classes"]:
+        raise InputError(f"classes must be a non-empty list of ISO 8608 classes, got {o['classes']!r}")
+    o["classes"] = tuple(normalize_class(c) for c in o["classes"])
+    sr = o["speed_range"]
+    if not isinstance(sr, list | tuple) or len(sr) != 2:
+        raise InputError(f"speed_range must be two speeds (low, high) [m/s], got {sr!r}")
+    lo, hi = (in_range("speed_range", v, 0.0, MAX_SPEED, "m/s", closed=False) for v in sr)
+    if hi < lo:
+        raise InputError(f"speed_range must be (low, high) with low <= high, got ({lo:g}, {hi:g}) m/s")
+    o["speed_range"] = (lo, hi)
+    check_episode_size(o["duration"], hi)
+
+
+def _check_out(out) -> Path:
+    """``out`` as a Path: a folder or a path that can be created (nothing is created here)."""
+    import os
+
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"output folder {str(out)!r} exists and is not a folder")
+    anc = out
+    while not anc.exists():
+        anc = anc.parent
+    if not anc.is_dir() or not os.access(anc, os.W_OK | os.X_OK):
+        raise InputError(f"output folder {str(out)!r} cannot be created or written ({str(anc)!r} is not writable)")
+    return out
 
 
 def train(out, *, params="realistic", workers: int = 2, progress=print, **kw) -> dict:
@@ -89,7 +153,7 @@ def train(out, *, params="realistic", workers: int = 2, progress=print, **kw) ->
     workers : int
         Threads of the batch engine.
     budget : int
-        Candidate evaluations (each on ``roads_per_gen`` roads); default 400 (50 generations, ~7 min on 2 cores).
+        Candidate evaluations (each on ``roads_per_gen`` roads); default 400 (50 generations; on the default truck about 1 min each on 2 shared cores, docs/learning.md).
     popsize, roads_per_gen, duration, run_in, classes, speed_range, sigma0, seed
         See :data:`TRAIN_DEFAULTS` (duration and run-in [s], speeds [m/s]).
 
@@ -100,26 +164,26 @@ def train(out, *, params="realistic", workers: int = 2, progress=print, **kw) ->
     """
     import cma
 
-    from truckride.env.ride import _timestep
-    from truckride.params import load_params
+    from truckride.params import VehicleParams, load_params
 
     bad = sorted(set(kw) - set(TRAIN_DEFAULTS))
     if bad:
         raise InputError(f"unknown training option(s) {', '.join(bad)}; allowed: {', '.join(TRAIN_DEFAULTS)}")
     o = {**TRAIN_DEFAULTS, **kw}
-    if isinstance(o["budget"], bool) or not isinstance(o["budget"], int) or o["budget"] < o["popsize"]:
-        raise InputError(f"budget must be an integer >= popsize = {o['popsize']}, got {o['budget']!r}")
+    _check_options(o)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise InputError(f"workers must be an integer >= 1, got {workers!r}")
-    p = load_params(params) if isinstance(params, str) else params
+    if not isinstance(params, str | VehicleParams):
+        raise InputError(f"params must be a parameter-set name, a TOML path or a VehicleParams, got {params!r}")
+    p = load_params(params)
     axles = [a.name for a in p.axles]
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    ts = _timestep(p, 1e-3)
+    out = _check_out(out)  # created only when the results are written: a failed run leaves nothing
     rng = np.random.default_rng(o["seed"])
     dim = len(axles) * len(FEATURES)
+    # cma's seed 0 means "from the clock": derive a nonzero one from the training seed
+    cma_seed = int(np.random.default_rng([o["seed"], 1]).integers(1, 2**32 - 1))
     es = cma.CMAEvolutionStrategy(np.zeros(dim), o["sigma0"],
-                                  {"popsize": o["popsize"], "seed": int(o["seed"]), "verbose": -9,
+                                  {"popsize": o["popsize"], "seed": cma_seed, "verbose": -9,
                                    "bounds": [-5.0, 5.0]})
     hist = []
     t0 = time.perf_counter()
@@ -130,7 +194,7 @@ def train(out, *, params="realistic", workers: int = 2, progress=print, **kw) ->
         roads = [(o["classes"][int(rng.integers(len(o["classes"])))], int(rng.integers(1_000_000)))
                  for _ in range(o["roads_per_gen"])]
         speed = float(rng.uniform(*o["speed_range"]))
-        av, av0 = _av_batch(p, roads, speed, o, ts, [np.reshape(x, (len(axles), len(FEATURES))) for x in X], workers)
+        av, av0 = _av_fleet(p, roads, speed, o, [np.reshape(x, (len(axles), len(FEATURES))) for x in X], workers)
         J = (av / av0[None, :]).mean(axis=1)
         es.tell(X, J.tolist())
         i = int(np.argmin(J))
@@ -150,6 +214,7 @@ def train(out, *, params="realistic", workers: int = 2, progress=print, **kw) ->
             "workers": workers, "generations": ngen, "wall_s": time.perf_counter() - t0,
             "final_J_median": hist[-1]["J_median"] if hist else None, "best_single_J": best[0]}
     pol = LinearPolicy(theta, axles, params=p.name, training=info)
+    out.mkdir(parents=True, exist_ok=True)
     f1 = pol.save(out / "policy.json")
     f2 = out / "history.json"
     f2.write_text(json.dumps(hist, indent=1))
@@ -180,17 +245,19 @@ def compare(policy_path, *, params="realistic", classes=("B", "C", "D"), speeds=
         for v in speeds:
             for s in seeds:
                 hf = build_road(p, c, v, duration, s)
+                sim = TruckSimulation(p, hf, speed=v, duration=duration)  # each run starts from its reset
                 for name in names:
-                    sim = TruckSimulation(p, hf, speed=v, duration=duration)
                     if name == "passive":
                         plugin = None
                     elif name == "learned":
                         plugin = policy_plugin(policy_path, p)
                     else:
                         plugin = make_truck_plugin(p, name, log=False)[0]
-                    sig = sim.run(plugin=plugin, leaf_forces=False, engine="python-loop")
+                    # auto: the compiled engine for the registry laws (equal to the Python loop:
+                    # tests/truck/test_truck_engines.py), the Python loop for the learned policy
+                    sig = sim.run(plugin=plugin, leaf_forces=False, engine="auto")
                     rows.append({"controller": name, "road": c, "speed_kmh": round(v * 3.6, 1), "seed": s,
-                                 **ride_metrics(sig, run_in, sim.corners)})
+                                 "engine": str(sig.meta.get("engine", "")), **ride_metrics(sig, run_in, sim.corners)})
                 if progress is not None:
                     progress(f"class {c}, {v * 3.6:.0f} km/h, seed {s}: done")
     key = {(r["road"], r["speed_kmh"], r["seed"]): r["a_v"] for r in rows if r["controller"] == "passive"}

@@ -50,12 +50,13 @@ import numpy as np
 from dm_control.suite import base
 from dm_env import specs
 
-from truckride._validate import non_negative, positive
+from truckride._validate import in_range, non_negative, positive
 from truckride.env.dampers import CornerDampers
 from truckride.env.physics import SENSOR_OBSERVATIONS
 from truckride.errors import InputError
 
-__all__ = ["Ride", "RIDE_DEFAULTS", "build_road", "StreamingSos"]
+__all__ = ["Ride", "RIDE_DEFAULTS", "build_road", "StreamingSos", "check_random", "check_episode_size",
+           "MAX_SPEED", "MAX_EPISODE_BYTES"]
 
 #: Task arguments of ``ride`` and their defaults (SI: speeds in m/s, times in s, lengths in m).
 RIDE_DEFAULTS = {
@@ -78,6 +79,35 @@ RIDE_DEFAULTS = {
     "travel_weight": 0.0,
     "travel_ref": 0.05,
 }
+
+#: the fastest speed accepted [m/s] (400 km/h, as ``truckride drive --speed``)
+MAX_SPEED = 400 / 3.6
+#: the most memory one episode's road and schedules may take [bytes] (``duration`` x speed sets it)
+MAX_EPISODE_BYTES = 2 * 2**30
+# bytes per metre of road (heightfield 15 rows of float64 at 0.05 m, the model's float32 copy, the
+# profile) and per control period (tire controls, road heights, hub positions, a few channels)
+_BYTES_PER_M = 20 * (15 * 8 + 15 * 4 + 32)
+_BYTES_PER_PERIOD = 400
+
+
+def check_random(random) -> None:
+    """``random`` as the dm_control suite takes it: None, a seed 0 … 2³² − 1 or a RandomState."""
+    if random is None or isinstance(random, np.random.RandomState):
+        return
+    if isinstance(random, bool) or not isinstance(random, int | np.integer) or not 0 <= random <= 2**32 - 1:
+        raise InputError(f"random must be a seed (an integer from 0 to 2**32 - 1), a numpy RandomState or None, "
+                         f"got {random!r}")
+
+
+def check_episode_size(duration: float, speed: float, control_period: float = 1e-3) -> None:
+    """Refuse, before anything is allocated, an episode whose road and schedules need more than
+    :data:`MAX_EPISODE_BYTES` (the road is built for the whole ``duration`` at ``speed``)."""
+    need = duration * speed * _BYTES_PER_M + duration / control_period * _BYTES_PER_PERIOD
+    if need > MAX_EPISODE_BYTES:
+        raise InputError(f"duration {duration:g} s at {speed * 3.6:.0f} km/h needs about {need / 2**30:.3g} GiB of "
+                         f"road and schedules per episode; at most {MAX_EPISODE_BYTES / 2**30:g} GiB is allowed "
+                         "(shorten the duration)")
+
 
 _TIMESTEPS: dict = {}  # params name -> chosen physics step (choose_timestep linearises the truck: ~0.3 s)
 
@@ -170,40 +200,77 @@ class Ride(base.Task):
         if unknown:
             raise InputError(f"unknown argument(s) {', '.join(map(repr, unknown))} of task 'ride'; "
                              f"allowed: random, {', '.join(RIDE_DEFAULTS)}")
+        check_random(random)
         super().__init__(random=random)
         from truckride.params import load_params
         from truckride.terrain import normalize_class
         from truckride.truck.builder import corner_names
 
         o = {**RIDE_DEFAULTS, **kw}
-        self.params = load_params(o["params"]) if isinstance(o["params"], str) else o["params"]
-        self.road_classes = tuple(normalize_class(c) for c in o["road_classes"])
-        if not self.road_classes:
-            raise InputError("road_classes must name at least one ISO 8608 class")
-        lo, hi = (positive("speed_range", v, "m/s") for v in o["speed_range"])
+        from truckride.params import VehicleParams
+
+        if isinstance(o["params"], str):
+            self.params = load_params(o["params"])
+        elif isinstance(o["params"], VehicleParams):
+            self.params = o["params"]
+        else:
+            raise InputError(f"params must be a parameter-set name (realistic, thesis), a TOML path or a "
+                             f"VehicleParams, got {o['params']!r}")
+        rc = o["road_classes"]
+        if isinstance(rc, str):
+            rc = (rc,)
+        if not isinstance(rc, list | tuple) or not rc:
+            raise InputError(f"road_classes must be a non-empty list of ISO 8608 classes (A-H), got {o['road_classes']!r}")
+        self.road_classes = tuple(normalize_class(c) for c in rc)
+        sr = o["speed_range"]
+        if not isinstance(sr, list | tuple | np.ndarray) or len(sr) != 2:
+            raise InputError(f"speed_range must be two speeds (low, high) [m/s], got {sr!r}")
+        lo, hi = (in_range("speed_range", v, 0.0, MAX_SPEED, "m/s", closed=False) for v in sr)
         if hi < lo:
             raise InputError(f"speed_range must be (low, high) with low <= high, got ({lo:g}, {hi:g}) m/s")
         self.speed_range = (lo, hi)
         self.road_class = None if o["road_class"] is None else normalize_class(o["road_class"])
-        self.speed = None if o["speed"] is None else positive("speed", o["speed"], "m/s")
+        self.speed = None if o["speed"] is None else in_range("speed", o["speed"], 0.0, MAX_SPEED, "m/s",
+                                                              closed=False)
         self.road_seed = None if o["road_seed"] is None else self._int("road_seed", o["road_seed"])
+        self.control_period = 1e-3
         self.duration = positive("duration", o["duration"], "s")
+        if self.duration < self.control_period:
+            raise InputError(f"duration must be at least one control period ({self.control_period:g} s), "
+                             f"got {self.duration:g} s")
         self.action_repeat = self._int("action_repeat", o["action_repeat"], 1)
         self.damper_kind = o["damper"]
-        self.envelope = o["envelope"]
-        self.sensor_noise = dict(o["sensor_noise"] or {})
+        env_ = o["envelope"]
+        if env_ is not None:
+            if not isinstance(env_, list | tuple) or len(env_) != 2:
+                raise InputError(f"envelope must be (c_min, c_max) as multiples of the passive damping, got {env_!r}")
+            elo, ehi = (non_negative("envelope", v) for v in env_)
+            if not elo < ehi:
+                raise InputError(f"envelope must be (c_min, c_max) with c_min < c_max, got ({elo:g}, {ehi:g})")
+            env_ = (elo, ehi)
+        self.envelope = env_
+        noise = o["sensor_noise"]
+        if noise is not None and not isinstance(noise, dict):
+            raise InputError(f"sensor_noise must be a dict of noise channel -> standard deviation, got {noise!r}")
+        self.sensor_noise = dict(noise or {})
         self.sensor_latency = non_negative("sensor_latency", o["sensor_latency"], "s")
         self.sensor_seed = None if o["sensor_seed"] is None else self._int("sensor_seed", o["sensor_seed"])
+        if not isinstance(o["observe_state"], bool | np.bool_):
+            raise InputError(f"observe_state must be True or False, got {o['observe_state']!r}")
         self.observe_state = bool(o["observe_state"])
-        w = np.asarray(o["axis_weights"], dtype=float)
+        try:
+            w = np.asarray(o["axis_weights"], dtype=float)
+        except (TypeError, ValueError):
+            w = np.array([np.nan])
         if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w < 0):
             raise InputError(f"axis_weights must be three numbers >= 0 (x, y, z), got {o['axis_weights']!r}")
         self.axis_weights = w
         self.tire_weight = non_negative("tire_weight", o["tire_weight"])
         self.travel_weight = non_negative("travel_weight", o["travel_weight"])
         self.travel_ref = positive("travel_ref", o["travel_ref"], "m")
+        check_episode_size(self.duration, self.speed if self.speed is not None else self.speed_range[1],
+                           self.control_period)
         self.corners = corner_names(self.params)
-        self.control_period = 1e-3
         self.timestep = _timestep(self.params, self.control_period)
         self.dampers = CornerDampers(self.params, self.corners, self.damper_kind, self.envelope)
         self.passive_action = self.dampers.passive_command.copy()

@@ -49,14 +49,25 @@ class VectorRide:
         self.corners = self.task.corners
         self.passive_action = np.tile(self.task.passive_action, (n_envs, 1))
 
-    def reset(self):
-        """New roads (one speed), every truck at static equilibrium; the first observation."""
+    def reset(self, scenarios=None):
+        """New roads (one speed), every truck at static equilibrium; the first observation.
+
+        Parameters
+        ----------
+        scenarios : list of dict, optional
+            One per truck, keys of :meth:`Ride.draw_scenario` (``road_class``, ``speed`` [m/s],
+            ``road_seed``, ``sensor_seed``) to drive given roads (training on common roads); the
+            first truck's speed and sensor seed serve all.  Default: drawn from the task's stream.
+        """
         from mujoco.batch import Batch
 
         from truckride.env.dampers import CornerDampers
 
         t = self.task
-        scen = [t.draw_scenario() for _ in range(self.n_envs)]
+        if scenarios is None:
+            scen = [t.draw_scenario() for _ in range(self.n_envs)]
+        else:
+            scen = self._check_scenarios(scenarios)
         v = scen[0]["speed"]
         for s in scen:
             s["speed"] = v  # one speed for the whole batch (one model structure)
@@ -102,6 +113,25 @@ class VectorRide:
         self._f0 = st[:, s0.tire_adr]
         self.measured = self._measure()
         return self._obs()
+
+    def _check_scenarios(self, scenarios) -> list:
+        from truckride._validate import in_range
+        from truckride.env.ride import MAX_SPEED, check_episode_size
+        from truckride.terrain import normalize_class
+
+        keys = ("road_class", "speed", "road_seed", "sensor_seed")
+        if not isinstance(scenarios, list | tuple) or len(scenarios) != self.n_envs:
+            raise InputError(f"scenarios must be a list of {self.n_envs} dicts (one per truck), got {scenarios!r}"[:300])
+        out = []
+        for i, sc in enumerate(scenarios):
+            if not isinstance(sc, dict) or set(sc) != set(keys):
+                raise InputError(f"scenario {i} must be a dict with the keys {', '.join(keys)}, got {sc!r}"[:300])
+            out.append({"road_class": normalize_class(sc["road_class"]),
+                        "speed": in_range(f"scenario {i} speed", sc["speed"], 0.0, MAX_SPEED, "m/s", closed=False),
+                        "road_seed": Ride._int(f"scenario {i} road_seed", sc["road_seed"]),
+                        "sensor_seed": Ride._int(f"scenario {i} sensor_seed", sc["sensor_seed"])})
+        check_episode_size(self.task.duration, out[0]["speed"], self.task.control_period)
+        return out
 
     def _measure(self):
         s0, sd, st = self.setups[0], np.array(self._sd), self._static

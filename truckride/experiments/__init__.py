@@ -52,8 +52,7 @@ def write_report(out, report_dir=None, **kw):
     return _wr(out, report_dir, **kw)
 
 
-def optimise(campaign, out, **kw):
-    """Optimise on the simulator (:func:`truckride.experiments.optimise.optimise`)."""
-    from truckride.experiments.optimise import optimise as _opt
-
-    return _opt(campaign, out, **kw)
+# imported here, not lazily: importing the submodule ``optimise`` binds the package's attribute of the
+# same name to the module, so a lazy wrapper (or ``experiments.optimise(...)``) broke once anything
+# had imported truckride.experiments.optimise (the report does); bound after it, the name is the function
+from truckride.experiments.optimise import optimise  # noqa: E402

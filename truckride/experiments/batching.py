@@ -5,8 +5,9 @@ The runner (:mod:`truckride.experiments.runner`) hands a worker process either o
 (:func:`execute_group`), which it steps as one :func:`truckride.truck.engines.batch.run_batch_setups`
 call on ``nthread`` MuJoCo threads. Every row of a group equals the row its serial run gives, bit
 for bit, on every metric column (``tests/experiments/test_experiments_batching.py``); only
-``engine`` (which engine ran: ``batch-rollout (n trucks, t threads)`` or ``batch (...,
-vectorised plugin)``), ``wall_s`` and ``worker`` say how.
+``engine`` (which engine ran: ``batch-rollout (n trucks, t threads)``, ``batch (n trucks, t
+threads, vectorised plugin)``, ``batch (..., compiled plugin)`` or ``batch (..., compiled,
+passive)``), ``batch_fallback``, ``wall_s`` and ``worker`` say how.
 
 Which runs are grouped (:func:`group_key`, :func:`plan_jobs`)
     Runs of the ``truck`` model whose specs are equal but for ``road`` (class or file), ``seed``,
@@ -28,10 +29,14 @@ Group sizes
     here (``fuse = False``). A campaign is cut into groups of at most ``ceil(pending / workers)``
     runs, so every worker process gets work.
 Instability and errors
-    The batch raises for the first unstable run; the group is then run again run by run on the
-    serial path, so every run gets its own status and message and the serial path's half-step
-    fallback (:func:`~truckride.experiments.models.truck_run_serial`) applies. A run whose set-up
-    fails (an unknown road file, a bad controller parameter) goes to the serial path at once.
+    The batch raises :class:`~truckride.errors.UnstableSimulationError` for the first unstable run
+    (it names only that one); the group is then run again run by run on the serial path, so every
+    run gets its own status and message and the serial path's half-step fallback
+    (:func:`~truckride.experiments.models.truck_run_serial`) applies. That is the only fallback,
+    and each such row says so in ``batch_fallback`` (the batch's message). Any other exception of
+    the batch is a fault, not a cause to rerun: every run of the group is a ``failed`` row naming
+    it (rerun with ``--engine serial``). A run whose set-up fails (an unknown road file, a bad
+    controller parameter) goes to the serial path at once, which records its error.
 Storage
     The runner writes the rows of a group as one atomic chunk when the group is done: a SIGKILL
     loses the groups in flight, which are rerun whole next time.
@@ -148,8 +153,9 @@ def execute_group(canonicals, want_signals: bool = False, nthread: int = 1) -> l
     """Run the truck specs ``canonicals`` (canonical JSON) together; one ``(row, npz bytes or None)``
     each, in order, as :func:`~truckride.experiments.runner.execute` gives them (module docstring).
     Never raises for a failing run."""
+    from truckride.errors import UnstableSimulationError
     from truckride.experiments.models import param_space, truck_prepare
-    from truckride.experiments.runner import _row, execute
+    from truckride.experiments.runner import _one_line, _row, execute
 
     specs = [json.loads(c) for c in canonicals]
     results = [None] * len(specs)
@@ -172,9 +178,16 @@ def execute_group(canonicals, want_signals: bool = False, nthread: int = 1) -> l
         t1 = time.perf_counter()
         try:
             done = _run_batch(specs, members, nthread, want_signals)
-        except Exception:  # noqa: BLE001 - UnstableSimulationError names only the first: each run on its own
+        except UnstableSimulationError as exc:  # it names only the first: each run on its own (module docstring)
+            why = f"unstable in a batch of {len(members)} ({_one_line(exc)}): run on its own"
             for i, _, _ in members:
-                results[i] = execute(canonicals[i], want_signals)
+                row, blob = execute(canonicals[i], want_signals)
+                results[i] = ({**row, "batch_fallback": why}, blob)
+            continue
+        except Exception as exc:  # noqa: BLE001 - a fault of the batch engine: every run says so, none hides it
+            why = f"batch engine failed ({_one_line(exc)}); rerun with --engine serial"
+            for i, _, _ in members:
+                results[i] = _row({"status": "failed", "error": why}, None, time.perf_counter() - t1)
             continue
         share = (time.perf_counter() - t1) / len(members)  # wall_s: own set-up + an equal share of the batch
         for i, (metrics, sig) in done.items():

@@ -81,6 +81,8 @@ class Model:
     controller_params: bool = False
     metric_units: dict = field(default_factory=dict)
     columns: object = None  # columns(params) -> list of the numeric columns a run gives
+    #: check(spec, params) -> None: what the model's own command refuses before it runs (InputError)
+    check: object = None
 
     @property
     def default_response(self) -> str:
@@ -109,9 +111,13 @@ def _speed(v):
     return v
 
 
+#: the largest road seed: ``truckride drive --seed`` takes 0 to 2**32 - 1 (NumPy's SeedSequence words)
+MAX_SEED = 2**32 - 1
+
+
 def _seed(v):
-    if v < 0:
-        raise InputError(f"seed must be an integer >= 0, got {v}")
+    if not 0 <= v <= MAX_SEED:
+        raise InputError(f"seed must be an integer from 0 to {MAX_SEED} (2^32 - 1, as drive --seed), got {v}")
     return v
 
 
@@ -144,6 +150,8 @@ def _controller(v):
 
         from truckride.env.policy import LinearPolicy
 
+        if not v[len("policy:"):].strip():  # Path("") is the current folder: say what is missing instead
+            raise InputError(f"controller {v!r} names no file; allowed: policy:FILE (a policy JSON of truckride learn)")
         path = Path(v[len("policy:"):]).expanduser()
         LinearPolicy.load(path)
         return f"policy:{path.resolve()}"
@@ -173,8 +181,12 @@ def _tire(v):
 
 
 def _segments(v):
-    if v < 1:
-        raise InputError(f"segments must be an integer >= 1, got {v}")
+    from truckride.cli.truck import (
+        MAX_SEGMENTS,  # drive's limit: each segment adds bodies and joints
+    )
+
+    if not 1 <= v <= MAX_SEGMENTS:
+        raise InputError(f"segments must be an integer from 1 to {MAX_SEGMENTS}, got {v}")
     return v
 
 
@@ -196,6 +208,42 @@ def truck_prepare(spec: dict, params, *, timestep: float | None = None):
                          controller=None if ctrl == "none" else ctrl, damper=spec["damper"] or "ideal",
                          controller_params=spec.get("controller_params") or {}, tire=spec.get("tire"),
                          tire_fx=spec.get("tire_fx"))
+
+
+def _truck_check(spec: dict, params) -> None:
+    """What ``truckride drive`` refuses before it runs, for one truck run spec (InputError, one line):
+    the duration (at most drive's :data:`~truckride.cli.truck.MAX_DURATION`, and the record it holds
+    in memory), the run-in (an evaluated span of at least
+    :data:`~truckride.cli.truck.MIN_EVALUATED`), an explicit time step (its range, a divisor of the
+    control period, linearly stable: :func:`truckride.truck.timestep.check_timestep`, as the build
+    calls it) and the tandem cams of a ``cam`` tire (none larger than its tire)."""
+    from truckride.cli import truck as drive_cli
+    from truckride.cli._common import check_size
+
+    d, run_in = spec["duration"], spec["run_in"]
+    if not 0 < d <= drive_cli.MAX_DURATION:
+        raise InputError(f"duration = {d:g} s is not allowed; allowed: > 0 and <= {drive_cli.MAX_DURATION:g} s")
+    if not 0 <= run_in <= d - drive_cli.MIN_EVALUATED + 1e-9:
+        raise InputError(f"run_in = {run_in:g} s is not allowed with duration = {d:g} s; allowed: 0 to duration - "
+                         f"{drive_cli.MIN_EVALUATED:g} s (the evaluated span is at least {drive_cli.MIN_EVALUATED:g} s)")
+    # a campaign run holds its whole record (it is never streamed), as drive does up to its STREAM_ABOVE
+    check_size(f"duration = {d:g} s (recorded at 1 kHz)", d * 1000 * drive_cli._BYTES_PER_STEP)
+    from truckride.truck.options import BuildOptions
+
+    opts = BuildOptions(n_segments=spec["segments"], timestep=spec.get("timestep"))
+    if spec.get("timestep") is not None:
+        from truckride.truck.timestep import check_timestep
+
+        check_timestep(params, opts, 1e-3, spec["timestep"])  # the control period of every drive: 1 ms
+    envelope = spec.get("tire") or params.tire_envelope
+    if envelope == "cam":
+        from truckride.truck.subsystems.driver import driver_model
+        from truckride.truck.subsystems.statics import static_axle_loads, tire_free_radius
+
+        # the loads the build uses (driver included), so the cam is the one the run would roll on
+        loads = static_axle_loads(params, driver_model(params).total_mass)
+        for a, w in zip(params.axles, loads, strict=True):
+            a.tire.tandem_cam(tire_free_radius(a, w))
 
 
 def truck_metrics(spec: dict, params, prepared, sig, plugin=None, fallback: str | None = None) -> dict:
@@ -248,6 +296,25 @@ def _quarter_car_evaluate(spec: dict, params, want_signals: bool):
          "tire_force_rms": r.rms["tire_force"], "tire_dlc": r.rms["tire_force"] / static}
     # the row carries the range warnings as a truck row does: Gaussian probabilities of the spectral response
     return {**{k: float(v) for k, v in m.items()}, "warnings": modal_spectral_warnings(r, model)}, None
+
+
+def _rig_check(spec: dict, params) -> None:
+    """The rig's limits before any run (InputError, one line): the step rate of ``truckride rig-psd``
+    (--fs 1000 to 100 000 Hz), at least two input periods (half of them are analysed), at most an hour
+    simulated, and the record's memory."""
+    from truckride.cli import rig as rig_cli
+    from truckride.cli._common import check_size
+
+    fs, f, cycles = spec["fs"], spec["frequency"], spec["cycles"]
+    if not 1000.0 <= fs <= 100_000.0:
+        raise InputError(f"fs = {fs:g} Hz is not allowed; allowed: 1000 to 100000 Hz (as rig-psd --fs)")
+    if not 0 < f <= 50.0:
+        raise InputError(f"frequency = {f:g} Hz is not allowed; allowed: > 0 and <= 50 Hz (as rig-psd --freq)")
+    if not 2.0 <= cycles <= 3600.0 * f:
+        raise InputError(f"cycles = {cycles:g} is not allowed at frequency = {f:g} Hz; allowed: 2 to {3600.0 * f:g} "
+                         "(the last half is analysed; at most 3600 s simulated)")
+    check_size(f"cycles = {cycles:g} at frequency = {f:g} Hz and fs = {fs:g} Hz",
+               cycles / f * fs * rig_cli._BYTES_PER_STEP)
 
 
 def _rig_evaluate(spec: dict, params, want_signals: bool):
@@ -379,14 +446,14 @@ _SEAT_UNITS = {"_a_w": "m/s^2", "_a_v": "m/s^2", "_vdv": "m/s^1.75", "_mtvv": "m
 MODELS = {
     "truck": Model("truck", _TRUCK, {}, _load_vehicle, _rebuild_vehicle, _truck_evaluate,
                    ("seat_a_v", "seat_z_a_w", "seat_x_a_w", "seat_z_vdv", "travel_peak", "tire_dlc_max"),
-                   controller_params=True, metric_units=_SEAT_UNITS, columns=_truck_columns),
+                   controller_params=True, metric_units=_SEAT_UNITS, columns=_truck_columns, check=_truck_check),
     "quarter_car": Model("quarter_car", _QUARTER_CAR, {}, _load_qc, _rebuild_qc, _quarter_car_evaluate,
                          ("body_a_w", "body_rms", "susp_defl_rms", "tire_dlc"), metric_units=_SEAT_UNITS,
                          columns=lambda p: ["body_a_w", "body_rms", "susp_defl_rms", "tire_force_rms", "tire_dlc",
                                             "wall_s"]),
     "rig": Model("rig", _RIG, {}, _load_rig, _rebuild_rig, _rig_evaluate,
                  ("max_acc", "body_rms", "travel_peak"), metric_units=_SEAT_UNITS,
-                 columns=lambda p: ["max_acc", "body_rms", "travel_peak", "contact_loss", "wall_s"]),
+                 columns=lambda p: ["max_acc", "body_rms", "travel_peak", "contact_loss", "wall_s"], check=_rig_check),
 }
 _SETS = {"truck": _vehicle_sets, "quarter_car": _qc_sets, "rig": _rig_sets}
 

@@ -155,6 +155,13 @@ def parse_optimise(campaign) -> OptimiseSpec:
         if f.type is not float:
             raise InputError(f"[optimise.parameters] {name!r} must be a continuous (float) quantity, it is {f.type.__name__}")
         factors.append(f)
+    from truckride.experiments.models import get_model
+    from truckride.experiments.spec import check_distinct_params
+
+    levels = [campaign.fixed["params"]] if "params" in campaign.fixed else list(
+        next(f.levels for f in campaign.factors if f.name == "params"))
+    # a parameter optimised under one name and a condition under another would be set twice
+    check_distinct_params(get_model(campaign.model), [*campaign.factors, *factors], levels, campaign._sha)
     _check_columns(campaign, [m.group(2), *[c[0] for c in cons]])
     if method == "cma" and popsize is None:
         popsize = 4 + int(3 * math.log(len(factors)))
@@ -310,10 +317,12 @@ def optimise(campaign, out, *, workers: int | None = None, backend: str = "local
     workers = default_workers() if workers is None else int(workers)
     if workers < 1:
         raise InputError(f"workers must be an integer >= 1, got {workers}")
+    # counted before they are made: 8e8 conditions must be refused by their number, not by memory
+    n_cond = campaign.planned_runs() if campaign.factors else 1
+    if n_cond * spec.budget > 100_000:
+        raise InputError(f"the optimisation could make {n_cond * spec.budget} runs ({n_cond} conditions x budget "
+                         f"{spec.budget}), more than 100000; lower the budget or the conditions")
     conditions = campaign.points() if campaign.factors else [{}]
-    if len(conditions) * spec.budget > 100_000:
-        raise InputError(f"the optimisation could make {len(conditions) * spec.budget} runs, more than 100000; "
-                         "lower the budget or the conditions")
     probe = [campaign.spec_for({**p, **spec.decode(np.full(len(spec.parameters), u))}, {f.name: f for f in spec.parameters})
              for p in conditions for u in (0.0, 1.0)]
     campaign.validate(probe)
@@ -321,25 +330,28 @@ def optimise(campaign, out, *, workers: int | None = None, backend: str = "local
     check_folder(campaign, out, force=force)
     t0 = time.perf_counter()
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    with store.folder_lock(out):
-        prepare_folder(campaign, out, None, kind="optimisation")
-        import pyarrow as pa
+    import pyarrow as pa
 
-        types = column_types(campaign, spec.parameters) | {"opt_eval": pa.int64(), "opt_generation": pa.int64()}
-        with Runner(out, workers=workers, backend=backend, address=address, quiet=quiet, retry_failed=retry_failed,
-                    settings=get_model(campaign.model).settings, types=types) as rn:
+    from truckride._io import write_json
+    from truckride.experiments.runner import write_folder_manifest
+
+    types = column_types(campaign, spec.parameters) | {"opt_eval": pa.int64(), "opt_generation": pa.int64()}
+    # the backend starts (Ray too) before the folder is made: a backend that fails leaves nothing behind
+    with Runner(out, workers=workers, backend=backend, address=address, quiet=quiet, retry_failed=retry_failed,
+                settings=get_model(campaign.model).settings, types=types) as rn:
+        out.mkdir(parents=True, exist_ok=True)
+        with store.folder_lock(out):
+            prepare_folder(campaign, out, None, kind="optimisation")
             ev = _Evaluator(campaign, spec, rn, conditions)
             method = _run_cma(spec, ev) if spec.method == "cma" else _run_de(spec, ev)
             ran = sum(rn.counts.values())
-        store.compact(out)
-    result = _summary(campaign, spec, ev, method, time.perf_counter() - t0)
-    result["ran"] = ran
-    from truckride._io import write_json
-
-    write_json(out / "optimum.json", result)
-    _plot(ev.history, spec, campaign, out / "optimise.png")
-    result["files"] = [str(out / "optimum.json"), str(out / "optimise.png")]
+            store.compact(out)
+            result = _summary(campaign, spec, ev, method, time.perf_counter() - t0)
+            result["ran"] = ran
+            write_json(out / "optimum.json", result)
+            _plot(ev.history, spec, campaign, out / "optimise.png")
+            result["files"] = [str(out / "optimum.json"), str(out / "optimise.png")]
+            write_folder_manifest(out, "optimisation", [out / "optimum.json", out / "optimise.png"])
     return result
 
 

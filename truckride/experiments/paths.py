@@ -38,11 +38,22 @@ __all__ = ["ParamSpace", "nearest", "field_type"]
 _IDENTITY = ("name", "description")
 
 
+#: parts of parameter paths that moved with a change of the sets' layout (old prefix → new): the
+#: realistic set's payload was a welded lumped mass ``lumped.payload`` and is now the cargo body
+#: on mounts ``[body]``; a path under an old prefix suggests its new place first
+MOVED_PREFIXES = {"lumped.payload.": "body."}
+
+
 def nearest(word: str, candidates, n: int = 3) -> list[str]:
-    """The ``n`` closest ``candidates`` to ``word`` (:func:`difflib.get_close_matches`, then by
-    shared last component), for "did you mean" messages."""
+    """The ``n`` closest ``candidates`` to ``word`` for "did you mean" messages: a path whose prefix
+    moved (:data:`MOVED_PREFIXES`) first, then :func:`difflib.get_close_matches`, then by shared
+    last component."""
     cands = list(candidates)
-    out = difflib.get_close_matches(word, cands, n=n, cutoff=0.6)
+    out = []
+    for old, new in MOVED_PREFIXES.items():
+        if word.startswith(old) and new + word[len(old):] in cands:
+            out.append(new + word[len(old):])
+    out += [c for c in difflib.get_close_matches(word, cands, n=n, cutoff=0.6) if c not in out]
     if len(out) < n:
         tail = word.rsplit(".", 1)[-1]
         for c in difflib.get_close_matches(tail, [c.rsplit(".", 1)[-1] for c in cands], n=2 * n, cutoff=0.6):
@@ -66,29 +77,32 @@ def _is_dataclass_type(t) -> bool:
     return isinstance(t, type) and dataclasses.is_dataclass(t)
 
 
-def _walk(obj, prefix: str, out: dict):
+def _walk(obj, prefix: str, out: dict, canon: dict, cprefix: str):
+    """Every scalar path under ``obj`` into ``out`` (path → type) and ``canon`` (path → the same
+    field's path with every element by its index: one name per field, whichever alias was given)."""
     cls = type(obj)
     for f in dataclasses.fields(obj):
         if f.name in _IDENTITY:
             continue
         v = getattr(obj, f.name)
-        key = f"{prefix}{f.name}"
+        key, ckey = f"{prefix}{f.name}", f"{cprefix}{f.name}"
         if dataclasses.is_dataclass(v):
-            _walk(v, key + ".", out)
+            _walk(v, key + ".", out, canon, ckey + ".")
         elif isinstance(v, tuple):
             names = [getattr(e, "name", None) for e in v]
             unique = all(isinstance(n, str) for n in names) and len(set(names)) == len(names)
             for i, e in enumerate(v):
                 if dataclasses.is_dataclass(e):
-                    _walk(e, f"{key}.{i}.", out)
+                    _walk(e, f"{key}.{i}.", out, canon, f"{ckey}.{i}.")
                     if unique:
-                        _walk(e, f"{key}.{names[i]}.", out)
+                        _walk(e, f"{key}.{names[i]}.", out, canon, f"{ckey}.{i}.")
         elif v is None and _is_dataclass_type(field_type(cls, f.name)):
             continue  # an absent sub-table (no cab): nothing to vary
         else:
             t = field_type(cls, f.name)
             if t in (float, int, str, bool):
                 out[key] = t
+                canon[key] = ckey
 
 
 class ParamSpace:
@@ -117,7 +131,13 @@ class ParamSpace:
         self.rebuild = rebuild
         self.what = what
         self.paths: dict[str, type] = {}
-        _walk(params, "", self.paths)
+        self._canon: dict[str, str] = {}
+        _walk(params, "", self.paths, self._canon, "")
+
+    def canonical(self, path: str) -> str:
+        """The field ``path`` names, with array elements by index (``axles.front.x`` → ``axles.0.x``)."""
+        self.check(path)
+        return self._canon[path]
 
     def check(self, path: str) -> type:
         """The type of ``path``; an unknown path is an :class:`InputError` naming the nearest ones."""
@@ -140,8 +160,13 @@ class ParamSpace:
         from truckride.params.io import to_dict
 
         table = to_dict(self.params)
+        fields = {}
+        for path in overrides:
+            other = fields.setdefault(self.canonical(path), path)
+            if other != path:  # both would be applied, the later silently winning
+                raise InputError(f"{other!r} and {path!r} name the same parameter ({self._canon[path]}); "
+                                 "allowed: each parameter once")
         for path, value in overrides.items():
-            self.check(path)
             _set(table, path.split("."), value)
         desc = ", ".join(f"{k} = {v!r}" for k, v in overrides.items())
         try:

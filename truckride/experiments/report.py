@@ -317,7 +317,7 @@ def _interactions(ctx, resp):
             xs, m = _means(part, a, resp, _sampled(ctx, a))
             ax.plot(xs, m, "o" + ("-", "--", ":", "-.")[k % 4], ms=4, label=lab)
         ax.set_xlabel(_label(ctx, a))
-        ax.set_ylabel(f"mean {resp}")
+        ax.set_ylabel(f"mean {_label(ctx, resp)}")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     for ax in list(axs.flat)[n:]:
@@ -366,12 +366,25 @@ def _anova(ctx, resp):
         res["anova"][name] = {"sum_sq": float(r["sum_sq"]), "df": float(r["df"]),
                               "F": None if not math.isfinite(F) else float(F),
                               "p": None if not math.isfinite(p) else float(p)}
-    lines += ["", "Coefficients of the numeric factors (per unit of the factor):", ""]
+    # the interval of the t-test whose p is printed beside it: t(0.975, residual df), not 1.96
+    ci = fit.conf_int(alpha=0.05)
+    dof = int(round(fit.df_resid))
+    lines += ["", f"Coefficients of the numeric factors (per unit of the factor; 95 % interval "
+              f"± t(0.975, {dof}) SE, Student t on the {dof} residual degrees of freedom):", ""]
+    res["coefficients"] = {}
     for x in ctx.numeric:
         k = _q(x)
         if k in fit.params:
-            lines.append(f"- {x}: {fit.params[k]:+.4g} ± {1.96 * fit.bse[k]:.2g} (95 %), p = {fit.pvalues[k]:.3g}")
+            lo, hi = float(ci.loc[k, 0]), float(ci.loc[k, 1])
+            lines.append(f"- {x}: {fit.params[k]:+.4g} ± {(hi - lo) / 2:.2g} (95 %, t), p = {fit.pvalues[k]:.3g}")
+            res["coefficients"][x] = {"estimate": float(fit.params[k]), "ci95": [lo, hi], "df_resid": dof,
+                                      "p": float(fit.pvalues[k])}
     return lines, res
+
+
+#: what an unset setting means (the settings' docs, :mod:`truckride.experiments.models`)
+_UNSET = {"tire": "the parameter set's tire model", "tire_fx": "on with an enveloping tire",
+          "timestep": "chosen per run from the linearised truck"}
 
 
 def _fmt(v):
@@ -448,7 +461,10 @@ def write_report(out, report_dir=None, *, responses=None) -> dict:
               "| setting | value |", "|---|---|"]
     for k, v in campaign.fixed.items():
         u = store.unit_of(k, model.settings)
-        lines.append(f"| {k} | {_fmt(v)}{' ' + u if u else ''} |")
+        if v is None:  # an unset setting is chosen per run: say by what, never an empty cell
+            lines.append(f"| {k} | unset: {_UNSET.get(k, 'the default')} |")
+        else:
+            lines.append(f"| {k} | {_fmt(v)}{' ' + u if u else ''} |")
     lines += ["", "| factor | levels |", "|---|---|"]
     for f in campaign.factors:
         lv = ", ".join(_fmt(v) for v in f.levels) if f.levels is not None else (
@@ -519,4 +535,7 @@ def write_report(out, report_dir=None, *, responses=None) -> dict:
         fh.write("\n".join(lines) + "\n")
     result["report"] = str(md)
     result.setdefault("figures", [])
+    from truckride._io import write_manifest
+
+    write_manifest(rdir, [md, *result["figures"]], extra={"kind": "report"})  # last, as every output folder
     return result

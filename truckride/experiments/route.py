@@ -103,6 +103,7 @@ SEGMENT_KEYS = {
     "sample": "s evaluated at most",
 }
 _TABLES = ("route", "segment")
+MAX_SEED = 2**32 - 1  #: the largest road seed, as ``truckride drive --seed`` (NumPy's SeedSequence words)
 KMH = 1.0 / 3.6  # m/s per km/h
 SEAT_AXES = ("x", "y", "z")
 # Road and heightfield as `truckride drive` builds them (truckride/cli/truck.py), so a segment
@@ -228,10 +229,30 @@ def _number(where: _Where, key: str, value, *, lo: float, hi: float = math.inf, 
     return v
 
 
-def _integer(where: _Where, key: str, value, lo: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < lo:
-        raise where.error(f"{key} = {value!r} is not allowed; allowed: an integer >= {lo}")
+def _integer(where: _Where, key: str, value, lo: int, hi: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < lo or (hi is not None and value > hi):
+        rng = f">= {lo}" if hi is None else f"from {lo} to {hi}"
+        raise where.error(f"{key} = {value!r} is not allowed; allowed: an integer {rng}")
     return int(value)
+
+
+def _check_simulation(where: _Where, seg: Segment, run_in: float) -> None:
+    """What ``truckride drive`` refuses of one segment's simulation, before any segment runs: an
+    evaluated span shorter than drive's :data:`~truckride.cli.truck.MIN_EVALUATED`, a simulated
+    time (run-in + evaluated) above its :data:`~truckride.cli.truck.MAX_DURATION`, or a record
+    larger than the memory allowed."""
+    from truckride.cli import truck as drive_cli
+    from truckride.cli._common import check_size
+
+    ev, sim = seg.evaluated_s, run_in + seg.evaluated_s
+    if ev < drive_cli.MIN_EVALUATED:
+        raise where.error(f"the evaluated span min(pass {seg.pass_s:g} s, sample {seg.sample_s:g} s) = {ev:g} s "
+                          f"is too short; allowed: at least {drive_cli.MIN_EVALUATED:g} s (ISO 2631-1 needs a record)")
+    if sim > drive_cli.MAX_DURATION:
+        raise where.error(f"run_in {run_in:g} s + evaluated {ev:g} s = {sim:g} s simulated; allowed: at most "
+                          f"{drive_cli.MAX_DURATION:g} s (lower run_in or sample)")
+    check_size(f"{where.part}run_in {run_in:g} s + evaluated {ev:g} s (recorded at 1 kHz)",
+               sim * 1000 * drive_cli._BYTES_PER_STEP)
 
 
 def _string(where: _Where, key: str, value) -> str:
@@ -291,7 +312,7 @@ def route_from_dict(data: dict, *, base: Path | str = ".", source: str = "<dict>
     params = _string(where, "params", head.get("params", "realistic"))
     if params.lower().endswith(".toml") and not Path(params).is_absolute():
         params = str(base / params)  # a parameter file beside the route file
-    seed = _integer(where, "seed", head.get("seed", 1), 0)
+    seed = _integer(where, "seed", head.get("seed", 1), 0, MAX_SEED)
     run_in = _number(where, "run_in", head.get("run_in", 2.0), lo=0.0, open_lo=False, unit="s")
     sample = _number(where, "sample", head.get("sample", 20.0), lo=0.0, unit="s")
     working_day = head.get("working_day")
@@ -327,9 +348,11 @@ def route_from_dict(data: dict, *, base: Path | str = ".", source: str = "<dict>
             daily_s = _number(where, "daily_hours", row["daily_hours"], lo=0.0, hi=24.0, unit="h") * 3600.0
         else:
             daily_s = _integer(where, "repeat", row.get("repeat", 1), 1) * pass_s
-        seg_seed = _integer(where, "seed", row.get("seed", seed + i), 0)
+        seg_seed = _integer(where, "seed", row.get("seed", seed + i), 0, MAX_SEED)
         seg_sample = _number(where, "sample", row.get("sample", sample), lo=0.0, unit="s")
-        segments.append(Segment(seg_name, road, speed, pass_s, daily_s, seg_seed, seg_sample))
+        seg = Segment(seg_name, road, speed, pass_s, daily_s, seg_seed, seg_sample)
+        _check_simulation(where, seg, run_in)
+        segments.append(seg)
     where.part = ""
     if working_day is not None:
         # keep the mix, stretch the day: every segment's share of the driving stays the same
@@ -350,12 +373,13 @@ def load_route(path) -> Route:
     InputError
         Missing file, invalid TOML, or anything :func:`route_from_dict` refuses.
     """
+    from truckride._io import read_text
+
     p = Path(path)
-    if not p.is_file():
-        raise InputError(f"route file {str(p)!r} does not exist")
+    text = read_text(p, "route file")  # a folder, a missing file, not UTF-8, too large: named
     try:
-        data = tomllib.loads(p.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise InputError(f"route file {str(p)!r} is not valid TOML: {msg}") from None
     return route_from_dict(data, base=p.parent, source=str(p))

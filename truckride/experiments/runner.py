@@ -20,7 +20,6 @@ Every :data:`COMPACT_EVERY` chunks (and at the end) the chunks are compacted int
 
 from __future__ import annotations
 
-import contextlib
 import io
 import os
 import socket
@@ -330,10 +329,17 @@ class Runner:
             raise InputError(f"--threads {threads} asks more CPUs for one batch group than Ray has "
                              f"({self.backend.workers}); allowed: 1 to {self.backend.workers}")
         self.threads = self.backend.threads = threads
-        t = store.read_results(self.out)
-        self.rows = {} if t is None else {r["run_id"]: r for r in t.to_pylist()}
+        self._rows = None  # read at first use: the caller makes the runner (and starts Ray) before the folder
         self.counts = {s: 0 for s in store.STATUSES}
         self._since_compact = 0
+
+    @property
+    def rows(self) -> dict:
+        """``{run_id: row}`` of the folder's stored rows (read on first use, under the caller's lock)."""
+        if self._rows is None:
+            t = store.read_results(self.out)
+            self._rows = {} if t is None else {r["run_id"]: r for r in t.to_pylist()}
+        return self._rows
 
     def __enter__(self):
         return self
@@ -415,7 +421,7 @@ def column_types(campaign, extra_factors=()) -> dict:
     arrow = {float: pa.float64(), int: pa.int64(), str: pa.string(), bool: pa.bool_()}
     t = {"run_id": pa.string(), "index": pa.int64(), "status": pa.string(), "error": pa.string(),
          "wall_s": pa.float64(), "truckride_version": pa.string(), "warnings": pa.list_(pa.string()),
-         "worker": pa.string(), "finished_at": pa.string(), "spec": pa.string()}
+         "worker": pa.string(), "finished_at": pa.string(), "spec": pa.string(), "batch_fallback": pa.string()}
     for name, s in get_model(campaign.model).settings.items():
         t[name] = arrow[s.type]
     for f in (*campaign.factors, *extra_factors):
@@ -474,12 +480,13 @@ def check_folder(campaign, out, *, force: bool = False) -> bool:
 
 def prepare_folder(campaign, out, runs, *, kind: str = "campaign") -> None:
     """Create the folder and write ``experiment.toml`` and ``plan.parquet`` (atomically); hold the lock."""
-    from truckride._io import atomic_write
+    from truckride._io import MANIFEST, atomic_write
     from truckride.experiments.models import get_model
 
     out = Path(out)
     (out / store.RESULTS).mkdir(parents=True, exist_ok=True)
     store.clean_temporaries(out)
+    (out / MANIFEST).unlink(missing_ok=True)  # written again when the run ends: until then the folder is incomplete
     text = campaign_text(campaign, kind)
     p = out / store.CAMPAIGN_FILE
     if not p.is_file() or p.read_text() != text:
@@ -489,11 +496,30 @@ def prepare_folder(campaign, out, runs, *, kind: str = "campaign") -> None:
         store.write_plan(out, runs, settings=get_model(campaign.model).settings)
 
 
+def write_folder_manifest(out, kind: str, extra_files=()) -> None:
+    """``OUT/manifest.json`` as every truckride output folder has it (:func:`truckride._io.write_manifest`):
+    the folder's files (results, plan, resolved campaign, signals, ``extra_files``), the command, the version."""
+    from truckride._io import MANIFEST, write_manifest
+
+    out = Path(out)
+    files = [p for p in (out / store.CAMPAIGN_FILE, out / store.PLAN, *extra_files) if Path(p).is_file()]
+    for sub in (store.RESULTS, store.SIGNALS):
+        if (out / sub).is_dir():
+            files += sorted(p for p in (out / sub).iterdir() if p.is_file() and not p.name.startswith("."))
+    files = [p for p in files if Path(p).name != MANIFEST]
+    write_manifest(out, files, extra={"kind": kind})
+
+
 def load_folder_campaign(out):
     """The resolved campaign of a folder (its ``experiment.toml``)."""
     from truckride.experiments.spec import load_campaign
 
     out = Path(out)
+    if not out.exists():
+        raise InputError(f"campaign folder {str(out)!r} does not exist")
+    if not out.is_dir():
+        raise InputError(f"campaign folder {str(out)!r} is a file; a campaign folder (--out of experiment run) "
+                         "is expected")
     p = out / store.CAMPAIGN_FILE
     if not p.is_file():
         raise InputError(f"folder {str(out)!r} holds no campaign ({store.CAMPAIGN_FILE} missing)")
@@ -548,17 +574,19 @@ def run_campaign(campaign, out, *, workers: int | None = None, backend: str = "l
     check_engine(engine, threads)
     check_folder(campaign, out, force=force)
     t0 = time.perf_counter()
-    Path(out).mkdir(parents=True, exist_ok=True)
-    with store.folder_lock(out):
-        prepare_folder(campaign, out, runs)
-        with Runner(out, workers=workers, backend=backend, address=address, signals=signals, quiet=quiet,
-                    retry_failed=retry_failed, settings=get_model(campaign.model).settings,
-                    types=column_types(campaign), engine=engine, threads=threads) as rn:
+    # the backend starts (Ray too) before the folder is made: a backend that fails leaves nothing behind
+    with Runner(out, workers=workers, backend=backend, address=address, signals=signals, quiet=quiet,
+                retry_failed=retry_failed, settings=get_model(campaign.model).settings,
+                types=column_types(campaign), engine=engine, threads=threads) as rn:
+        Path(out).mkdir(parents=True, exist_ok=True)
+        with store.folder_lock(out):
+            prepare_folder(campaign, out, runs)
             skipped = sum(rn.finished(r.run_id) for r in runs)
             rows = rn.run(runs, desc=campaign.name)
             ran = sum(rn.counts.values())
             threads = rn.threads
-        store.compact(out)
+            store.compact(out)
+            write_folder_manifest(out, "campaign")
     counts = {s: 0 for s in store.STATUSES}
     for r in rows.values():
         counts[r["status"]] += 1
@@ -588,11 +616,6 @@ def status(out) -> dict:
             failures.append({"run_id": r["run_id"], "status": r["status"], "error": r["error"]})
     done = sum(counts.values())
     pending = (len(planned) - done) if planned is not None else 0
-    running = False
-    with contextlib.suppress(OSError):
-        lock = store.try_lock(out)
-        running = lock is None
-        if lock is not None:
-            lock.__exit__(None, None, None)
+    running = store.is_locked(out)  # a look only: status writes nothing, not even a .lock
     return {"name": c.name, "model": c.model, "out": str(out), "planned": len(planned) if planned is not None else done,
             **counts, "pending": pending, "other": other, "running": running, "failures": failures}

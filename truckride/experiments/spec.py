@@ -65,6 +65,9 @@ __all__ = ["Factor", "Design", "RunSpec", "Campaign", "campaign_from_dict", "loa
 DESIGNS = ("grid", "random", "lhs", "sobol")
 MAX_RUNS = 100_000  #: a campaign larger than this needs ``yes=True`` (``--yes``)
 SPEC_VERSION = 1  #: bumped when the meaning of a spec changes (part of every run id)
+#: memory one planned run takes while a campaign is resolved and planned [bytes]: its design point,
+#: its canonical JSON, its RunSpec and plan row (~1 KB measured on the truck; 4x for headroom)
+BYTES_PER_RUN = 4096
 _EXPERIMENT_KEYS = ("name", "description", "model")
 _DESIGN_KEYS = ("kind", "n", "seed", "scramble", "cross")
 _RANGE_KEYS = ("min", "max", "log", "levels")
@@ -120,6 +123,17 @@ class Factor:
     @property
     def is_range(self) -> bool:
         return self.levels is None
+
+    def level_count(self) -> int:
+        """How many levels a grid design takes of this factor, without making them (a range of a
+        billion levels must be refused by its size, not by the memory its levels take)."""
+        if self.levels is not None:
+            return len(self.levels)
+        if self.count is None:
+            self.grid_levels()  # raises: a range needs levels = N for a grid
+        if self.count <= 1_000_000:  # exact (an integer range rounds levels together) where cheap
+            return len(self.grid_levels())
+        return self.count if self.type is not int else min(self.count, int(self.high) - int(self.low) + 1)
 
     def grid_levels(self) -> tuple:
         """The levels of a grid design (a range needs ``count``)."""
@@ -244,16 +258,30 @@ class Campaign:
 
     def planned_runs(self) -> int:
         """Runs the design makes before removing duplicates (cheap: no resolution)."""
-        if self.design.kind == "grid":
-            return math.prod(len(f.grid_levels()) for f in self.factors)
-        crossed = [f for f in self.factors if f.name in self.design.cross]
-        return self.design.n * math.prod(len(f.levels) for f in crossed)
+        d = self.design
+        if d.kind == "grid":
+            return math.prod(f.level_count() for f in self.factors)
+        crossed = [f for f in self.factors if f.name in d.cross]
+        return d.n * math.prod(len(f.levels) for f in crossed)
+
+    def _size_terms(self) -> str:
+        """Where the design's size comes from, for messages: ``speed: 1000000000 levels`` or ``n = ...``."""
+        d = self.design
+        if d.kind == "grid":
+            return " x ".join(f"{f.name}: {f.level_count()} levels" for f in self.factors)
+        crossed = [f for f in self.factors if f.name in d.cross]
+        return " x ".join([f"n = {d.n}", *(f"{f.name}: {len(f.levels)} levels" for f in crossed)])
 
     def check_size(self, yes: bool = False) -> int:
-        """Raise InputError when the design makes more than :data:`MAX_RUNS` runs and ``yes`` is False."""
+        """Raise InputError when the design makes more than :data:`MAX_RUNS` runs and ``yes`` is False,
+        or (even with ``yes``) more runs than the memory to plan them allows (:data:`BYTES_PER_RUN`)."""
+        from truckride.cli._common import check_size
+
         n = self.planned_runs()
         if n > MAX_RUNS and not yes:
-            raise InputError(f"the design makes {n} runs, more than {MAX_RUNS}; pass --yes (yes=True) to run them")
+            raise InputError(f"the design makes {n} runs, more than {MAX_RUNS}; pass --yes (yes=True) to run them "
+                             f"({self._size_terms()})")
+        check_size(f"the design's {n} runs ({self._size_terms()})", n * BYTES_PER_RUN)
         return n
 
     def points(self) -> list[dict]:
@@ -331,17 +359,30 @@ class Campaign:
         return out
 
     def validate(self, runs) -> None:
-        """Build each distinct parameter variant; set up each distinct controller (see :meth:`runs`)."""
+        """Build each distinct parameter variant, check each distinct run's settings as the model's own
+        command does before it runs (``Model.check``: for the truck the checks of ``truckride drive``),
+        set up each distinct controller (see :meth:`runs`)."""
         model = get_model(self.model)
-        built, ctrl_seen = {}, set()
+        built, ctrl_seen, checked = {}, set(), set()
+        # what the checks cannot depend on: the road, speed, seed and controller of a run
+        free = ("road", "road_sha256", "speed", "seed", "controller", "damper", "controller_params")
         for r in runs:
             s = r.spec
-            if "run_in" in s and not 0 <= s["run_in"] < s["duration"]:
-                raise InputError(f"run_in must be in [0, duration = {s['duration']:g}) s, got {s['run_in']:g}")
             key = (s["params"], canonical_json(s["overrides"]))
             if key not in built:
                 ps = param_space(self.model, s["params"], s["params_sha256"])
                 built[key] = ps.apply(s["overrides"])
+            if model.check is not None:
+                sk = canonical_json({k: v for k, v in s.items() if k not in free})
+                if sk not in checked:
+                    checked.add(sk)
+                    try:
+                        model.check(s, built[key])
+                    except InputError as exc:  # name the factor values that made it (a cam of 5 m ...)
+                        if not s["overrides"]:
+                            raise
+                        desc = ", ".join(f"{k} = {v!r}" for k, v in s["overrides"].items())
+                        raise InputError(f"{desc}: {str(exc).splitlines()[0]}") from None
             if model.controller_params and s["controller"] != "none":
                 ck = (key, s["controller"], s["damper"], tuple(s["controller_params"]))
                 if ck not in ctrl_seen:
@@ -403,11 +444,12 @@ def _unit_sample(d: Design, dim: int):
 # ------------------------------------------------------------------------------------------ parsing
 def load_campaign(path) -> Campaign:
     """Read and validate a campaign TOML file (relative file names are taken from its folder)."""
+    from truckride._io import read_text
+
     p = Path(path)
-    if not p.is_file():
-        raise InputError(f"campaign file {str(p)!r} does not exist")
+    text = read_text(p, "campaign file")  # a folder, a missing file, not UTF-8, too large: named
     try:
-        data = tomllib.loads(p.read_text())
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"campaign file {str(p)!r} is not valid TOML: {exc}") from None
     return campaign_from_dict(data, source=str(p), base_dir=p.resolve().parent)
@@ -483,6 +525,7 @@ def campaign_from_dict(data: dict, *, source: str = "<dict>", base_dir=None) -> 
         if fname == "params":
             params_levels = list(parsed[fname].levels)
     factors = [parsed[k] for k in raw]
+    check_distinct_params(model, factors, params_levels, sha)
     for f in factors:
         if f.kind == "setting":
             fixed.pop(f.name, None)
@@ -506,6 +549,21 @@ def parse_factor(campaign: Campaign, name: str, value) -> Factor:
     params = campaign.fixed.get("params")
     levels = [params] if params is not None else list(next(x.levels for x in campaign.factors if x.name == "params"))
     return _parse_factor(model, name, value, levels, setting_value, campaign.source, campaign._sha)
+
+
+def check_distinct_params(model, factors, params_levels, sha) -> None:
+    """Refuse two factors that name one parameter (``axles.front.suspension.damping`` and
+    ``axles.0.suspension.damping``): both would be columns of a row whose run took only one value."""
+    seen = {}
+    for f in factors:
+        if f.kind != "param":
+            continue
+        for pl in params_levels:
+            canon = param_space(model.name, pl, sha.get(("params", pl))).canonical(f.key)
+            other = seen.setdefault((pl, canon), f.name)
+            if other != f.name:
+                raise InputError(f"factors {other!r} and {f.name!r} name the same parameter ({canon}); "
+                                 "allowed: each parameter once")
 
 
 def _kind_of(model, fname, params_levels, sha, source):
@@ -597,7 +655,8 @@ def _parse_design(d: dict, factors, source) -> Design:
         if cross:
             raise InputError("[design] cross is for random, lhs and sobol designs (a grid crosses every factor)")
         for f in factors:
-            f.grid_levels()
+            if f.levels is None and f.count is None:
+                f.grid_levels()  # raises: a range needs levels = N (the levels themselves are made later)
         return Design("grid", None, seed, scramble, ())
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise InputError(f"[design] kind {kind!r} needs n, an integer >= 1, got {n!r}")

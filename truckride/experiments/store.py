@@ -6,7 +6,8 @@ Folder layout (``OUT``)::
     plan.parquet           the planned runs: run_id, index, factor columns, spec (JSON)
     results/*.parquet      result chunks; a name sorts by the time it was written
     signals/<run_id>.npz   per-run signals (``--signals``)
-    .lock                  held (flock) while a campaign runs in the folder
+    manifest.json          the folder's files, the command, the version (written when a run ends)
+    .lock                  exists only while a campaign runs in the folder (flock; removed at the end)
 
 Guarantees
 ----------
@@ -39,7 +40,7 @@ from pathlib import Path
 from truckride.errors import InputError
 
 __all__ = ["RESULTS", "PLAN", "CAMPAIGN_FILE", "SIGNALS", "append_rows", "read_results", "compact", "read_plan",
-           "write_plan", "folder_lock", "clean_temporaries", "unit_of", "STATUSES"]
+           "write_plan", "folder_lock", "is_locked", "clean_temporaries", "unit_of", "STATUSES", "LOCK"]
 
 RESULTS = "results"
 PLAN = "plan.parquet"
@@ -53,7 +54,7 @@ _UNITS = (("_a_w", "m/s^2"), ("_a_v", "m/s^2"), ("_vdv", "m/s^1.75"), ("_mtvv", 
           ("_dlc", "1"), ("_liftoff", "1"), ("travel_peak", "m"), ("_share", "1"), ("max_acc", "m/s^2"),
           ("body_rms", "m/s^2"), ("susp_defl_rms", "m"), ("tire_force_rms", "N"), ("contact_loss", "1"),
           ("wall_s", "s"), ("duration", "s"), ("run_in", "s"), ("frequency", "Hz"), ("current", "A"),
-          ("fs", "Hz"))
+          ("fs", "Hz"), ("_s_ed", "MPa"), ("_r_factor", "1"), ("timestep_used", "s"), ("timestep", "s"))
 
 
 #: Last component of a parameter path → unit (the parameter sets' naming conventions).
@@ -151,6 +152,8 @@ def append_rows(out, rows: list[dict], **kw) -> Path:
 
 def _chunks(out) -> list[Path]:
     res = Path(out) / RESULTS
+    if res.exists() and not res.is_dir():  # not "no rows yet": the store's rows are gone
+        raise InputError(f"{str(res)!r} is a file; the result store {RESULTS}/ must be a folder of Parquet chunks")
     if not res.is_dir():
         return []
     return sorted(p for p in res.iterdir() if p.suffix == ".parquet" and not p.name.startswith("."))
@@ -163,15 +166,24 @@ def _read_all(files):
     tables = []
     for f in files:
         try:
-            tables.append(pq.read_table(f))
+            t = pq.read_table(f)
         except FileNotFoundError:  # compacted away between listing and reading
             continue
         except Exception as exc:  # noqa: BLE001 - any unreadable file is reported the same way
             raise InputError(f"result chunk {str(f)!r} is unreadable ({type(exc).__name__}: "
                              f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
+        missing = [c for c in _ROW_COLUMNS if c not in t.column_names]
+        if missing:  # another program's Parquet file: never fold it into the store (compaction would)
+            raise InputError(f"{str(f)!r} is not a result chunk of truckride (no column {missing[0]!r}); "
+                             f"move it out of {RESULTS}/")
+        tables.append(t)
     if not tables:
         return None
     return pa.concat_tables(tables, promote_options="permissive")
+
+
+#: columns every row the runner writes has (a Parquet file without them is not a result chunk)
+_ROW_COLUMNS = ("run_id", "status")
 
 
 def dedupe(table):
@@ -232,7 +244,16 @@ def read_plan(out):
     import pyarrow.parquet as pq
 
     p = Path(out) / PLAN
-    return pq.read_table(p) if p.is_file() else None
+    if not p.is_file():
+        return None
+    try:
+        t = pq.read_table(p)
+    except Exception as exc:  # noqa: BLE001 - any unreadable plan is reported the same way
+        raise InputError(f"plan {str(p)!r} is unreadable ({type(exc).__name__}: "
+                         f"{str(exc).splitlines()[0] if str(exc) else ''}); run the campaign again to rewrite it") from None
+    if "run_id" not in t.column_names:
+        raise InputError(f"plan {str(p)!r} has no run_id column; run the campaign again to rewrite it")
+    return t
 
 
 def clean_temporaries(out) -> int:
@@ -249,9 +270,17 @@ def clean_temporaries(out) -> int:
     return n
 
 
+LOCK = ".lock"
+
+
 @contextlib.contextmanager
 def folder_lock(out, *, wait: bool = False):
-    """Hold ``OUT/.lock`` (``flock``; the kernel releases it if the process dies).
+    """Hold ``OUT/.lock`` (``flock``; the kernel releases it if the process dies) and remove it on release,
+    so a finished campaign leaves no lock file holding a dead process id.
+
+    Removing a lock file is safe only if a process that opened it just before checks, once it holds
+    the lock, that the file is still the one at the path; so each acquire compares the inodes and
+    tries again with the new file when they differ.
 
     Raises
     ------
@@ -260,20 +289,48 @@ def folder_lock(out, *, wait: bool = False):
     """
     import fcntl
 
-    path = Path(out) / ".lock"
-    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
-    try:
+    path = Path(out) / LOCK
+    while True:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
         except BlockingIOError:
             other = os.pread(fd, 64, 0).decode(errors="replace").strip() or "another process"
+            os.close(fd)
             raise InputError(f"folder {str(out)!r} is in use by a running campaign (pid {other}); "
                              "wait for it or use another --out") from None
+        try:
+            same = os.stat(path).st_ino == os.fstat(fd).st_ino
+        except FileNotFoundError:
+            same = False
+        if same:
+            break
+        os.close(fd)  # the holder removed it while we waited: lock the file now at the path
+    try:
         os.ftruncate(fd, 0)
         os.pwrite(fd, str(os.getpid()).encode(), 0)
         yield
     finally:
+        with contextlib.suppress(FileNotFoundError):
+            path.unlink()  # while still held: a waiter that got this file sees it gone and tries again
         os.close(fd)
+
+
+def is_locked(out) -> bool:
+    """True while a campaign runs in ``out`` (its ``.lock`` held); creates and changes nothing."""
+    import fcntl
+
+    try:
+        fd = os.open(Path(out) / LOCK, os.O_RDONLY)
+    except OSError:  # no lock file: nothing runs here (a running campaign always has one)
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return True
+    finally:
+        os.close(fd)  # closing drops a shared lock taken here
+    return False
 
 
 def try_lock(out):

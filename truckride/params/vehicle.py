@@ -46,9 +46,24 @@ __all__ = [
     "GRAVITY",
     "DEFAULT_BUMP_CLEARANCE",
     "DEFAULT_REBOUND_CLEARANCE",
+    "MAX_ITEM_MASS",
+    "TIRE_RADIUS_RANGE",
+    "vehicle_warnings",
 ]
 
 GRAVITY = 9.81  #: standard gravity used for static loads [m/s²]
+
+#: [kg] the heaviest single mass of a parameter set (frame, lumped mass, cargo body): 200 t, beyond
+#: any road truck's gross weight (EU 40-44 t, the heaviest road trains ~150 t); more is refused before
+#: the model is built (MuJoCo's equilibrium and the linearised truck break down, issue 24 item 20)
+MAX_ITEM_MASS = 2.0e5
+#: [m] the tire radii that can be built: below 0.15 m no rim and axle fit inside the tire, above 2 m
+#: is a mining-truck tire; :func:`vehicle_warnings` warns outside the road truck's range
+TIRE_RADIUS_RANGE = (0.15, 2.0)
+#: [m] static loaded radii of road-truck tires (17.5 in to 24.5 in rims); outside it a warning
+_TIRE_RADIUS_TYPICAL = (0.35, 0.65)
+#: [kg] above this gross mass a warning: beyond the heaviest road trucks of one unit (EU 44 t, EMS 60 t)
+_GROSS_MASS_TYPICAL = 60000.0
 
 #: [m] default suspension travel from the static (laden) position to the bump stop and to the
 #: rebound limit, each leaf-spring axle: ~3 in, the deflection range over which the leaf springs
@@ -78,6 +93,11 @@ DRIVER_MODELS = ("thesis", "patil1977")
 def _pos(obj, *names, unit=""):
     for n in names:
         object.__setattr__(obj, n, positive(n, getattr(obj, n), unit))
+
+
+def _max_mass(obj, what: str) -> None:
+    if obj.mass > MAX_ITEM_MASS:
+        raise InputError(f"{what} = {obj.mass:g} kg is beyond any truck; allowed: up to {MAX_ITEM_MASS:g} kg")
 
 
 def _nonneg(obj, *names, unit=""):
@@ -143,6 +163,7 @@ class FrameParams:
         _pos(self, "length", "mass", "EI", "GJ", "youngs_modulus", "rail_height", "rail_flange_width",
              "rail_web_thickness", "rail_flange_thickness", "rail_spacing")
         _nonneg(self, "structural_damping")
+        _max_mass(self, "frame mass")
         object.__setattr__(self, "height_above_axles", in_range("height_above_axles", self.height_above_axles,
                                                                 0.05, 2.0, "m"))
         if self.roll_inertia_per_length is not None:
@@ -252,6 +273,7 @@ class LumpedMass:
         if not isinstance(self.name, str) or not self.name.isidentifier():
             raise InputError(f"lumped mass name must be an identifier (letters, digits, _), got {self.name!r}")
         _pos(self, "mass", unit="kg")
+        _max_mass(self, f"lumped mass {self.name!r}")
         _nonneg(self, "pitch_inertia", "length", "roll_inertia")
         object.__setattr__(self, "x", in_range("x", self.x, -1e6, 1e6, "m"))
         object.__setattr__(self, "z", in_range("z", self.z, -10, 10, "m"))
@@ -327,6 +349,7 @@ class BodyParams:
         if self.kind not in BODY_KINDS:
             raise InputError(f"kind must be one of {', '.join(BODY_KINDS)}, got {self.kind!r}")
         _pos(self, "mass", unit="kg")
+        _max_mass(self, "body mass")
         _pos(self, "pitch_inertia", "roll_inertia", unit="kg m^2")
         _pos(self, "length", "width", "height", unit="m")
         object.__setattr__(self, "mount_track", in_range("mount_track", self.mount_track, 0.1, 3.0, "m"))
@@ -557,6 +580,10 @@ class TireParams:
             object.__setattr__(self, "cam_order", in_range("cam_order", self.cam_order, 1.0, 10.0))
         _nonneg(self, "damping", unit="N s/m")
         _pos(self, "radius", unit="m")
+        lo, hi = TIRE_RADIUS_RANGE
+        if not lo <= self.radius <= hi:
+            raise InputError(f"radius = {self.radius:g} m is not a tire that can be built; allowed: {lo:g} to {hi:g} m "
+                             "(road-truck tires 0.35 to 0.65 m)")
         if self.count_per_side not in (1, 2) or isinstance(self.count_per_side, bool):
             raise InputError(f"count_per_side must be 1 or 2, got {self.count_per_side!r}")
         object.__setattr__(self, "dual_spacing", in_range("dual_spacing", self.dual_spacing, 0.0, 1.0, "m"))
@@ -960,8 +987,14 @@ class VehicleParams:
         lnames = [m.name for m in self.lumped]
         if len(set(lnames)) != len(lnames):
             raise InputError(f"lumped mass names must be unique, got {lnames}")
+        # the frame's neutral axis stands a tire radius and the frame's height above the axles over the road
+        ground = min(a.tire.radius for a in self.axles) + self.frame.height_above_axles
         for i, m in enumerate(self.lumped):
             on_frame(f"lumped[{i}].x ({m.name})", m.x)
+            if m.z < -ground:
+                raise InputError(f"lumped[{i}].z ({m.name}) = {m.z:g} m puts its centre of mass below the road; "
+                                 f"allowed: >= {-ground:g} m (the frame's neutral axis is {ground:g} m above the "
+                                 "road: the smallest tire radius + frame.height_above_axles)")
             if m.length:
                 on_frame(f"lumped[{i}] ({m.name}) front end x - length/2", m.x - m.length / 2)
                 on_frame(f"lumped[{i}] ({m.name}) rear end x + length/2", m.x + m.length / 2)
@@ -1122,3 +1155,28 @@ class QuarterCarParams:
         _nonneg(self, "damping", "tire_damping", "c_min", "c_max", "c_sky", "c_gnd", unit="N s/m")
         if self.c_max < self.c_min:
             raise InputError(f"c_max must be >= c_min = {self.c_min:g} N s/m, got {self.c_max:g}")
+
+
+def vehicle_warnings(params: VehicleParams) -> list[str]:
+    """Values that can be built but lie outside any real road truck, one line each (empty: none).
+
+    The checks: a tire radius outside the road-truck range (17.5 in to 24.5 in rims), a gross
+    mass above that of the heaviest single road vehicle, a lumped mass or cargo body whose centre
+    of mass stands more than 3 m above the frame.
+    """
+    out = []
+    lo, hi = _TIRE_RADIUS_TYPICAL
+    for a in params.axles:
+        if not lo <= a.tire.radius <= hi:
+            out.append(f"axle {a.name}: tire radius {a.tire.radius:g} m is outside road-truck tires ({lo:g} to "
+                       f"{hi:g} m); the results are not those of a road truck")
+    gross = params.frame.mass + sum(m.mass for m in params.lumped) + (params.body.mass if params.body else 0.0) \
+        + sum(a.unsprung_mass for a in params.axles if hasattr(a, "unsprung_mass"))
+    if gross > _GROSS_MASS_TYPICAL:
+        out.append(f"gross mass {gross:.4g} kg is above the heaviest single road vehicles ({_GROSS_MASS_TYPICAL:g} kg)")
+    for m in params.lumped:
+        if m.z > 3.0:
+            out.append(f"lumped mass {m.name!r}: centre of mass {m.z:g} m above the frame (real loads: < 3 m)")
+    if params.body is not None and params.body.z > 3.0:
+        out.append(f"body: centre of mass {params.body.z:g} m above the frame (real loads: < 3 m)")
+    return out

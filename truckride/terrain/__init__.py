@@ -48,7 +48,13 @@ from truckride.terrain.iso8608 import (
     gd_n0,
     normalize_class,
 )
-from truckride.terrain.obstacles import EVENT_KINDS, Obstacle, apply_events, parse_event
+from truckride.terrain.obstacles import (
+    EVENT_KINDS,
+    Obstacle,
+    apply_events,
+    check_reachable,
+    parse_event,
+)
 from truckride.terrain.profile import RoadProfile
 
 __all__ = [
@@ -56,6 +62,7 @@ __all__ = [
     "EVENT_KINDS",
     "parse_event",
     "apply_events",
+    "check_reachable",
     "RoadProfile",
     "CLASSES",
     "ISO_BAND",

@@ -285,16 +285,41 @@ def _tables(cam: TandemCam):
     return u, et, ep
 
 
+def _merge_kinks(xk, zk):
+    """The kinks (``xk`` non-decreasing [m], ``zk`` [m]) with repeated stations merged into one.
+
+    A track that runs exactly along a heightfield row (the thesis set's ±1 m tracks on a 0.25 m
+    grid) crosses each cell's diagonal at a column, so
+    :meth:`~truckride.truck.road.HFieldSampler.track` lists that station twice (with one height):
+    such a repeat is merged (the higher height kept: the cam rests on the top of a vertical edge).
+    Stations that decrease are refused."""
+    xk = np.ascontiguousarray(xk, dtype=float)
+    zk = np.ascontiguousarray(zk, dtype=float)
+    if xk.ndim != 1 or xk.shape != zk.shape or xk.size < 2 or not (np.all(np.isfinite(xk)) and np.all(np.isfinite(zk))):
+        raise InputError(f"the road's kinks xk, zk must be two finite 1-D arrays of one length (at least 2), "
+                         f"got shapes {xk.shape} and {zk.shape}")
+    d = np.diff(xk)
+    tol = 1e-12 * max(1.0, float(np.max(np.abs(xk))))
+    if np.any(d < -tol):
+        k = int(np.flatnonzero(d < -tol)[0])
+        raise InputError(f"the road's kinks xk must not decrease; xk[{k + 1}] = {xk[k + 1]:g} m follows "
+                         f"xk[{k}] = {xk[k]:g} m")
+    if np.all(d > tol):
+        return xk, zk
+    starts = np.flatnonzero(np.concatenate(([True], d > tol)))
+    if starts.size < 2:
+        raise InputError(f"the road's kinks xk must span a length; all lie at {xk[0]:g} m")
+    return np.ascontiguousarray(xk[starts]), np.ascontiguousarray(np.maximum.reduceat(zk, starts))
+
+
 def cam_heights(xk, zk, x, cam: TandemCam) -> np.ndarray:
     """Height of one cam's lowest point [m] resting on the road at stations ``x`` [m]: h(x) =
     max_{|u| <= a_e} z(x + u) − e(u) (the grey-scale dilation of the road by the cam), exactly, for
-    the piecewise-linear road through the kinks (``xk`` increasing [m], ``zk`` [m]) — MuJoCo's
+    the piecewise-linear road through the kinks (``xk`` non-decreasing [m], a repeated station merged:
+    :func:`_merge_kinks`; ``zk`` [m]) — MuJoCo's
     surface along a track (:meth:`truckride.truck.road.HFieldSampler.track`) or a profile's
     linear interpolant.  Stations whose cam reaches past the road's ends see only the road inside."""
-    xk = np.ascontiguousarray(xk, dtype=float)
-    zk = np.ascontiguousarray(zk, dtype=float)
-    if xk.ndim != 1 or xk.shape != zk.shape or xk.size < 2 or np.any(np.diff(xk) <= 0):
-        raise InputError("the road's kinks xk must increase strictly, with one height each (at least 2)")
+    xk, zk = _merge_kinks(xk, zk)
     x = np.asarray(x, dtype=float)
     order = np.argsort(x.ravel(), kind="stable")
     xq = np.ascontiguousarray(x.ravel()[order])

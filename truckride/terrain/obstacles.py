@@ -72,6 +72,7 @@ from truckride.terrain.profile import RoadProfile
 
 __all__ = [
     "Obstacle",
+    "check_reachable",
     "EVENT_KINDS",
     "round_top_hump",
     "flat_top_hump",
@@ -360,7 +361,15 @@ def level_crossing(
     th = math.radians(ang)
     u = (x - float(at) - float(y) * math.tan(th)) * math.cos(th)
     z = np.zeros_like(x)
-    for k in range(n):
+    if x.size == 0:
+        return z
+    # only the railway tracks whose rails lie within the stations asked for: the loop's length is
+    # set by the road sampled, not by ``tracks`` (tracks = 1e9 would otherwise loop a billion times
+    # before the event's extent is checked against the road)
+    width = 2 * hw + G
+    k_lo = max(0, math.floor((float(np.min(u)) - width) / sp))
+    k_hi = min(n - 1, math.floor(float(np.max(u)) / sp))
+    for k in range(k_lo, k_hi + 1):
         u0 = k * sp
         # rail 1: head [u0, u0+hw], flangeway inside it; rail 2: head beyond the gauge
         for lo, hi, level in (
@@ -547,6 +556,29 @@ def _number(kind: str, key: str, text: str) -> float:
     return v
 
 
+#: [m] the largest rise or drop of an obstacle (height, depth, step, rail offset): a tire of ~0.5 m
+#: radius cannot climb more, and a larger value reaches the simulation only as a blow-up
+MAX_RISE = 0.5
+#: [-] the steepest ramp (|height| / length): 30 %, beyond any road's gradient
+MAX_RAMP_GRADIENT = 0.3
+_VERTICAL_KEYS = ("height", "depth", "step", "offset", "flange_depth")
+
+
+def _check_magnitudes(kind: str, params: dict) -> None:
+    """Refuse an obstacle no road has, before it reaches the road or MuJoCo (issue 24, item 20)."""
+    if kind == "ramp":
+        g = abs(params["height"]) / params["length"] if params["length"] > 0 else 0.0
+        if g > MAX_RAMP_GRADIENT:
+            raise InputError(f"event ramp: height {params['height']:g} m over length {params['length']:g} m is a "
+                             f"gradient of {100 * g:.3g} %; allowed: at most {100 * MAX_RAMP_GRADIENT:g} %")
+        return
+    for key in _VERTICAL_KEYS:
+        v = params.get(key)
+        if isinstance(v, float | int) and abs(v) > MAX_RISE:
+            raise InputError(f"event {kind}: {key} = {v:g} m is beyond any road obstacle; allowed: |{key}| <= "
+                             f"{MAX_RISE:g} m")
+
+
 def parse_event(spec: str, road: RoadProfile | None = None) -> Obstacle:
     """Parse ``KIND[:key=value,...]`` into an :class:`Obstacle`.
 
@@ -606,6 +638,7 @@ def parse_event(spec: str, road: RoadProfile | None = None) -> Obstacle:
             params[key] = int(v)
         else:
             params[key] = _number(kind, key, text)
+    _check_magnitudes(kind, params)
     ob = Obstacle(kind, at, params, side)
     # Validate the values now (negative height, zero length ...), not when first applied:
     # evaluating the exact function once runs every check with its one-line message.
@@ -628,3 +661,30 @@ def apply_events(road: RoadProfile, events: Iterable, *, sampling: str = "averag
             raise InputError(f"events must be KIND:key=value strings or Obstacle objects, got {type(ev).__name__}")
         road = ob.apply(road, sampling=sampling)
     return road
+
+
+def check_reachable(events: Iterable, first: float, last: float, *, what: str = "the front axle") -> None:
+    """Refuse an obstacle the vehicle never reaches: one whose start lies behind ``first`` (where
+    ``what`` stands at t = 0 [m along the road]) or beyond ``last`` (where it is at the end of
+    the run) [m].
+
+    An obstacle under or behind the truck at the start is either settled on in the static
+    equilibrium or never met, so the run would silently report the ride without it (issue 24,
+    item 5).
+
+    Raises
+    ------
+    InputError
+        One line naming the event, its start and the reachable stations.
+    """
+    for ev in events:
+        ob = parse_event(ev) if isinstance(ev, str) else ev
+        x0, _ = ob.extent()
+        if x0 < first - 1e-9:
+            raise InputError(f"event {ob.kind} at {x0:g} m lies behind the start: {what} starts at {first:.2f} m "
+                             f"along the road, so it is never driven over; allowed: at from {first:.2f} to "
+                             f"{last:.2f} m (the first reachable station is {first:.2f} m)")
+        if x0 > last + 1e-9:
+            raise InputError(f"event {ob.kind} at {x0:g} m lies beyond the end of the run: {what} drives from "
+                             f"{first:.2f} to {last:.2f} m along the road; allowed: at from {first:.2f} to "
+                             f"{last:.2f} m (or a longer --duration)")

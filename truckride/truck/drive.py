@@ -11,7 +11,7 @@ Example
 
 from __future__ import annotations
 
-__all__ = ["drive_simulation", "run_drive", "run_halving", "seat_report", "ROAD_DX", "ROAD_CELL_Y", "ROAD_MARGIN", "MAX_HALVINGS"]
+__all__ = ["drive_simulation", "front_axle_stations", "run_drive", "run_halving", "seat_report", "ROAD_DX", "ROAD_CELL_Y", "ROAD_MARGIN", "MAX_HALVINGS"]
 
 #: how many times a drive whose model-chosen step went unstable is rerun at half the step
 MAX_HALVINGS = 2
@@ -22,6 +22,18 @@ ROAD_DX = 0.05
 ROAD_CELL_Y = 0.25
 #: [m] road beyond the distance the truck covers (passed to ``hfield_length``)
 ROAD_MARGIN = 4.0
+
+
+def front_axle_stations(params, speed: float, duration: float) -> tuple[float, float]:
+    """Where the front axle stands at the start and at the end of a drive [m along the road]: the
+    road of :func:`drive_simulation` (from x = 0) and the truck placed on it as
+    :func:`truckride.truck.setup.place_road` places it."""
+    from truckride.terrain.convert import hfield_length
+    from truckride.truck.setup import place_road
+
+    length = hfield_length(speed, duration, vehicle_length=params.frame.length, margin=ROAD_MARGIN)
+    first = place_road(params, speed, duration, 0.0, length) - params.axles[0].x
+    return first, first + speed * duration
 
 
 def drive_simulation(params="realistic", *, road: str = "C", speed_kmh: float = 60.0, duration: float = 20.0,
@@ -67,9 +79,11 @@ def drive_simulation(params="realistic", *, road: str = "C", speed_kmh: float = 
     length = hfield_length(speed, duration, vehicle_length=p.frame.length, margin=ROAD_MARGIN)
     profile = generate_road(normalize_class(road), length=length, dx=ROAD_DX, seed=seed)
     if events:
-        from truckride.terrain import apply_events, parse_event
+        from truckride.terrain import apply_events, check_reachable, parse_event
 
-        profile = apply_events(profile, [parse_event(e) if isinstance(e, str) else e for e in events])
+        events = [parse_event(e) if isinstance(e, str) else e for e in events]
+        check_reachable(events, *front_axle_stations(p, speed, duration))  # one behind the start is never met
+        profile = apply_events(profile, events)
     sim = TruckSimulation(p, to_heightfield(profile, cell_y=ROAD_CELL_Y), speed=speed, duration=duration,
                           options=opts, tire_model=tire, tire_patch=tire_patch if tire == "patch" else 0.0)
     return sim, profile

@@ -66,13 +66,17 @@ __all__ = ["EnergyLayout", "EnergyAudit", "energy_of_record", "stored_energy", "
 ROAD_FRAME_MASS = 1.0e6
 #: |balance_error| every engine and tire model closes within (issue 20: 2 %)
 TOLERANCE = 0.02
+#: an element's net energy below −ROUND_OFF × (Σ |terms| + road input) is an energy source
+ROUND_OFF = 1e-9
 
 
 class EnergyLayout:
     """Where the audit reads each row, and the model's declared constants, found once per set-up.
 
-    Raises ValueError if the model has no energy sensors (a static build) or a joint with more
-    than one dof.
+    Every quantity is read from the sensor that measures it — the audit's own
+    (:func:`~truckride.truck.subsystems.sensors.add_energy_sensors`) or one of the truck's with the
+    same type and object.  Raises ValueError if the model has no energy sensors (a static build), a
+    joint with more than one dof, or a damped dof without a velocity sensor.
     """
 
     def __init__(self, setup):
@@ -84,28 +88,40 @@ class EnergyLayout:
         self.setup = setup
         if not np.all(np.isin(m.jnt_type, [int(mujoco.mjtJoint.mjJNT_SLIDE), int(mujoco.mjtJoint.mjJNT_HINGE)])):
             raise ValueError("the energy audit needs 1-dof joints (slide, hinge)")
+        if not any(m.sensor(s).name.startswith(P) for s in range(m.nsensor)):
+            raise ValueError("no energy sensors (a truck built without a speed has none)")
+        S, Obj, Trn = mujoco.mjtSensor, mujoco.mjtObj, mujoco.mjtTrn
+        keys: dict = {}
+        for s in range(m.nsensor):
+            keys.setdefault((int(m.sensor_type[s]), int(m.sensor_objtype[s]), int(m.sensor_objid[s])),
+                            int(m.sensor_adr[s]))
 
-        def adr(name):
-            i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, name)
-            if i < 0:
-                raise ValueError(f"no energy sensor {name!r} (a truck built without a speed has none)")
-            return int(m.sensor_adr[i])
+        def adr(kind, obj, i, what):
+            a = keys.get((int(kind), int(obj), int(i)))
+            if a is None:
+                raise ValueError(f"no sensor of {what} for the energy audit")
+            return a
 
-        jn = [m.joint(j).name for j in range(m.njnt)]
         an = [m.actuator(a).name for a in range(m.nu)]
-        self.q_adr = np.array([adr(f"{P}q_{n}") for n in jn], dtype=np.intp)
-        self.v_adr = np.array([adr(f"{P}v_{n}") for n in jn], dtype=np.intp)
-        self.jnt_dof = m.jnt_dofadr.copy()
-        self.jnt_qpos = m.jnt_qposadr.copy()
-        self.f_adr = np.array([adr(f"{P}f_{n}") for n in an], dtype=np.intp)
-        self.av_adr = np.array([adr(f"{P}v_{n}") for n in an], dtype=np.intp)
-        self.al_adr = np.array([adr(f"{P}l_{n}") for n in an], dtype=np.intp)
         # the model as declared (a fresh compile of its spec): run-time edits are not physics
         declared = setup.truck_spec.compile()
-        self.dof_damping = declared.dof_damping.copy()
+        # measured dofs: the joints with a velocity sensor (damped, friction loss, limits, transmissions)
+        jv = [(j, keys[(int(S.mjSENS_JOINTVEL), int(Obj.mjOBJ_JOINT), j)]) for j in range(m.njnt)
+              if (int(S.mjSENS_JOINTVEL), int(Obj.mjOBJ_JOINT), j) in keys]
+        self.vdof = np.array([int(m.jnt_dofadr[j]) for j, _ in jv], dtype=np.intp)
+        vd_adr = np.array([a for _, a in jv], dtype=np.intp)
+        col_of_dof = {int(d): c for c, d in enumerate(self.vdof)}
+        self.unmeasured = np.setdiff1d(np.arange(m.nv), self.vdof).astype(np.intp)
+        self.dof_damping = declared.dof_damping[self.vdof].copy()
+        missing = [m.joint(int(m.dof_jntid[d])).name for d in np.nonzero(declared.dof_damping > 0)[0]
+                   if int(d) not in col_of_dof]
+        if missing:
+            raise ValueError(f"damped joints without a velocity sensor: {missing}")
         damped = np.nonzero(declared.tendon_damping > 0)[0]
+        self.ten_id = damped.astype(np.intp)
         self.ten_c = declared.tendon_damping[damped].copy()
-        self.tv_adr = np.array([adr(f"{P}tv_{m.tendon(int(t)).name}") for t in damped], dtype=np.intp)
+        tv_adr = np.array([adr(S.mjSENS_TENDONVEL, Obj.mjOBJ_TENDON, t, f"tendon {m.tendon(int(t)).name}")
+                           for t in damped], dtype=np.intp)
         gp, bp = declared.actuator_gainprm[:, :3].copy(), declared.actuator_biasprm[:, :3].copy()
         self.gainprm, self.biasprm = gp, bp
         self.implicit = (setup.nsub == 1 and m.opt.integrator == mujoco.mjtIntegrator.mjINT_EULER
@@ -123,15 +139,33 @@ class EnergyLayout:
                 road.append(bool(m.body_subtreemass[b] >= ROAD_FRAME_MASS))
         self.root_dof = np.array(roots, dtype=np.intp)
         self.road_dof = self.root_dof[np.array(road, dtype=bool)] if roots else self.root_dof
-        # actuator moments on the root slides (constant: fore-aft gears on small angles), at equilibrium
+        # the measured dofs' frame velocity w (v' = v − w; the road frame's v' is 0 by definition)
+        self.w = np.zeros(len(self.vdof))
+        self.road_col = np.array([col_of_dof[int(d)] for d in self.road_dof if int(d) in col_of_dof], dtype=np.intp)
+        for d in self.root_dof:
+            if int(d) in col_of_dof:
+                self.w[col_of_dof[int(d)]] = self.speed
+        # actuator moments on the root slides (constant: fore-aft gears on small angles), at
+        # equilibrium; the frame's share of each actuator's velocity, V Σ moment (the road frame at V)
         d = mujoco.MjData(m)
         d.qpos[:] = setup.data.qpos
-        self.moment = np.zeros((m.nu, len(roots)))
+        moment = np.zeros((m.nu, len(roots)))
         for k, dof in enumerate(roots):
             d.qvel[:] = 0.0
             d.qvel[dof] = 1.0
             mujoco.mj_forward(m, d)
-            self.moment[:, k] = d.actuator_velocity
+            moment[:, k] = d.actuator_velocity
+        self.shift = self.speed * moment.sum(axis=1)
+        # each actuator's velocity: its joint's or tendon's velocity × gear, else its own sensor
+        av_adr, self.av_scale = np.zeros(m.nu, np.intp), np.ones(m.nu)
+        for a in range(m.nu):
+            t, i, g = int(m.actuator_trntype[a]), int(m.actuator_trnid[a, 0]), float(m.actuator_gear[a, 0])
+            if t == int(Trn.mjTRN_JOINT):
+                av_adr[a], self.av_scale[a] = adr(S.mjSENS_JOINTVEL, Obj.mjOBJ_JOINT, i, f"joint of {an[a]}"), g
+            elif t == int(Trn.mjTRN_TENDON):
+                av_adr[a], self.av_scale[a] = adr(S.mjSENS_TENDONVEL, Obj.mjOBJ_TENDON, i, f"tendon of {an[a]}"), g
+            else:
+                av_adr[a] = adr(S.mjSENS_ACTUATORVEL, Obj.mjOBJ_ACTUATOR, a, f"actuator {an[a]}")
         # actuator kinds
         tires = [int(a) for a in setup.tires.act]
         self.tire_act = np.array(tires, dtype=np.intp)
@@ -140,13 +174,45 @@ class EnergyLayout:
         self.spring_act = idx[1].astype(np.intp)
         self.spring_tire = np.array([tires.index(int(a)) for a in idx[0]], dtype=np.intp)  # corner column
         self.spring_dof = idx[2].astype(np.intp)
-        self.spring_par = par[:3].copy()  # F_z0, slip damping at the static load, its floor
+        has = self.spring_dof >= 0
+        self.spring_col = np.array([col_of_dof[int(dd)] for dd in self.spring_dof[has]], dtype=np.intp)
         road_motor = [a for a in range(m.nu) if an[a].startswith("tire_") and an[a].endswith("_fx")]
         self.road_act = np.array(road_motor, dtype=np.intp)
         taken = set(tires) | set(self.spring_act.tolist()) | set(road_motor)
         self.other_act = np.array([a for a in range(m.nu) if a not in taken], dtype=np.intp)
-        self.other_kind = [_kind(an[a]) for a in self.other_act]
-        self.hooked_dof = self.spring_dof[self.spring_dof >= 0]
+        # elements: a semi-active damper is its actuator with the passive damping of its tendon
+        # (semi_active.py: the plugin writes the correction F − c_s v, the tendon keeps c_s)
+        self.other_elem, ten_elem = [], ["tendon_damping"] * len(damped)
+        ten_pos = {int(t): c for c, t in enumerate(damped)}
+        for a in self.other_act:
+            name = _element(an[a])
+            self.other_elem.append(name)
+            if (name.startswith("damper_") and int(m.actuator_trntype[a]) == int(Trn.mjTRN_TENDON)
+                    and int(m.actuator_trnid[a, 0]) in ten_pos):
+                ten_elem[ten_pos[int(m.actuator_trnid[a, 0])]] = name
+        self.ten_elem = ten_elem
+        self.hooked_dof = self.spring_dof[has]
+        # one gather per chunk: the columns of sensordata the audit reads, and their slices
+        lengths = np.concatenate([self.tire_act, self.spring_act]).astype(np.intp)
+        forces = np.concatenate([self.tire_act, self.road_act, self.other_act]).astype(np.intp)
+        al = np.array([adr(S.mjSENS_ACTUATORPOS, Obj.mjOBJ_ACTUATOR, a, f"actuator {an[a]} (length)")
+                       for a in lengths], dtype=np.intp)
+        fa = np.array([adr(S.mjSENS_ACTUATORFRC, Obj.mjOBJ_ACTUATOR, a, f"actuator {an[a]} (force)")
+                       for a in forces], dtype=np.intp)
+        vel_act = np.concatenate([self.tire_act, self.spring_act, self.road_act, self.other_act]).astype(np.intp)
+        parts = {"v": vd_adr, "tv": tv_adr, "l": al, "f": fa, "av": av_adr[vel_act]}
+        self.av_scale = self.av_scale[vel_act]
+        self.cols, self.sl, o = np.concatenate(list(parts.values())).astype(np.intp), {}, 0
+        for key, arr in parts.items():
+            self.sl[key] = slice(o, o + arr.size)
+            o += arr.size
+        nt, ns, nr = len(tires), self.spring_act.size, self.road_act.size
+        # within the "l", "f" and "av" blocks
+        self.l_tire, self.l_spring = slice(0, nt), slice(nt, nt + ns)
+        self.f_tire, self.f_road, self.f_other = slice(0, nt), slice(nt, nt + nr), slice(nt + nr, None)
+        self.v_tire, self.v_spring = slice(0, nt), slice(nt, nt + ns)
+        self.v_road, self.v_other = slice(nt + ns, nt + ns + nr), slice(nt + ns + nr, None)
+        self.shift_road, self.shift_other = self.shift[self.road_act], self.shift[self.other_act]
 
     @classmethod
     def of(cls, setup):
@@ -160,16 +226,29 @@ class EnergyLayout:
             setup._energy_layout = lay
         return lay
 
+    @property
+    def spring_par(self):
+        """F_z0, slip damping at the static load and its floor of the load-scaled springs, as the
+        last reset packed them (:meth:`TruckSetup.lateral_pack`)."""
+        return self.setup.lateral_pack()[1][:3]
 
-def _kind(name: str) -> str:
-    """Dissipation category of an actuator that is neither a tire nor a road force."""
+    def rows(self, sd):
+        """The audit's compact rows of ``sensordata`` rows (one gather): joint and tendon velocities,
+        lengths, forces and actuator velocities, by :attr:`sl`."""
+        X = sd[:, self.cols]
+        X[:, self.sl["av"]] *= self.av_scale
+        return X
+
+
+def _element(name: str) -> str:
+    """The element an actuator that is neither a tire nor a road force is reported as."""
     if name.startswith("damper_"):
-        return "dampers"
+        return name  # with its tendon's passive damping (EnergyLayout)
     if name.endswith("_fric"):
-        return "leaf_friction"
+        return name[:-len("_fric")] + "_friction"  # a Fancher leaf's friction motor: its leaf's friction
     if name == "drive_speed":
         return "drive"
-    return "other_actuators"
+    return name
 
 
 def _spring_law(lay, fz_prev):
@@ -197,17 +276,16 @@ def _spring_state(lay, r, L):
 
 
 def stored_energy(setup, q, v, tire_defl, spring_energy) -> dict:
-    """Energy stored in one state [J]: kinetic in the travelling frame (the road frame left out),
-    gravity and joint/tendon springs (``mj_energyPos``), the tires' ½ k δ² (δ ≥ 0) and the
-    load-scaled springs' energy (given)."""
+    """Energy stored in one state [J] (``q`` qpos, ``v`` qvel): kinetic in the travelling frame (the
+    road frame left out), gravity and joint/tendon springs (``mj_energyPos``), the tires' ½ k δ²
+    (δ ≥ 0) and the load-scaled springs' energy (given)."""
     import mujoco
 
     lay = EnergyLayout.of(setup)
     m = setup.model
     d = mujoco.MjData(m)
-    d.qpos[lay.jnt_qpos] = q
-    vp = np.zeros(m.nv)
-    vp[lay.jnt_dof] = v
+    d.qpos[:] = q
+    vp = np.array(v, dtype=float)
     vp[lay.root_dof] -= lay.speed
     vp[lay.road_dof] = 0.0
     mujoco.mj_kinematics(m, d)
@@ -224,9 +302,29 @@ def stored_energy(setup, q, v, tire_defl, spring_energy) -> dict:
             "total": kin + pot + tire + float(spring_energy)}
 
 
+def _sensordata_of_state(setup, q, v):
+    """``sensordata`` of the state (q, v) (its position and velocity sensors; forces meaningless)."""
+    import mujoco
+
+    m = setup.model
+    d = mujoco.MjData(m)
+    d.qpos[:] = q
+    d.qvel[:] = v
+    d.ctrl[:] = setup.data.ctrl
+    mujoco.mj_forward(m, d)
+    return d.sensordata.copy()
+
+
 class EnergyAudit:
     """Accumulates the balance over a run's records, whole or chunk by chunk (:meth:`add`), and
     gives the ``energy`` block (:meth:`result`).
+
+    The run's ends are states, not rows: it starts from the set-up's state after
+    :meth:`TruckSetup.reset` (``reset_state``; row 0's sensors are that state's) and ends at the
+    state after the last step (the record's ``final_state``, else the set-up's data, where every
+    engine leaves it).  Between them the rows: interval 0 → 1 lasts (nsub − 1) steps (row 1 is the
+    start of period 1's last step; none with one step a period), the rows are a control period
+    apart, and the last row is one step before the end (its force, the end's velocity).
 
     Parameters
     ----------
@@ -238,8 +336,10 @@ class EnergyAudit:
         self.setup = setup
         self.layout = EnergyLayout.of(setup)
         self.terms: dict[str, float] = {}
-        self._prev = None  # the last row (sensordata, qfrc_constraint, road) and its road
+        self._prev = None  # the last row (compact, qfrc_constraint, road, loads) and its index
         self._first = None
+        self._final = None
+        self._leak = 0.0  # largest constraint force on a dof without a velocity sensor
         self.rows = 0
 
     def add(self, k0: int, rec) -> None:
@@ -247,149 +347,170 @@ class EnergyAudit:
         lay = self.layout
         if lay is None:
             return
-        sd, road = rec.sensordata, rec.road
-        qc = rec.qfrc_constraint
-        if qc is None:
-            qc = np.full((sd.shape[0], self.setup.model.nv), np.nan)
-        fz = sd[:, lay.f_adr[lay.tire_act]]
-        if k0 == 0:  # row 0 is the equilibrium before the first step (row 1 holds the same state)
-            self._carry = (road[0], fz[0])
-            sd, road, qc, fz = sd[1:], road[1:], qc[1:], fz[1:]
-        if not sd.shape[0]:
+        if rec.final_state is not None:
+            self._final = rec.final_state
+        X = lay.rows(rec.sensordata)
+        road = rec.road
+        n_rows = X.shape[0]
+        if not n_rows:
             return
+        qfull = rec.qfrc_constraint
+        if qfull is None:
+            qc = np.full((n_rows, lay.vdof.size), np.nan)
+        else:
+            qc = qfull[:, lay.vdof]
+            if lay.unmeasured.size:
+                self._leak = max(self._leak, float(np.max(np.abs(qfull[:, lay.unmeasured]), initial=0.0)))
+        fz = X[:, lay.sl["f"]][:, lay.f_tire]
+        if k0 == 0:  # row 0: the reset state, on its own road and loads
+            self._carry = (road[0], fz[0])
         # per row: the road under the tires and the vertical loads the hooks scaled the springs
         # with — both the previous instant's (written after the previous period)
         z_prev, fz_prev = self._carry
         z_used = np.concatenate([z_prev[None], road[:-1]])
         fz_used = np.concatenate([fz_prev[None], fz[:-1]])
         self._carry = (road[-1], fz[-1])
+        idx = np.arange(k0, k0 + n_rows)
+        if k0 == 0 and self._first is None:
+            q0, v0 = self.setup.reset_state
+            self._first = self._state(q0, v0, X[0], z_used[0], fz_used[0])
         if self._prev is not None:
-            psd, pqc, pz, pf = self._prev
-            sd, qc = np.concatenate([psd[None], sd]), np.concatenate([pqc[None], qc])
+            pX, pqc, pz, pf, pk = self._prev
+            X, qc = np.concatenate([pX[None], X]), np.concatenate([pqc[None], qc])
             z_used, fz_used = np.concatenate([pz[None], z_used]), np.concatenate([pf[None], fz_used])
-        if self._first is None:
-            self._first = self._state(sd[0], z_used[0], fz_used[0])
-        self._integrate(sd, qc, z_used, fz_used)
-        self._prev = (sd[-1], qc[-1], z_used[-1], fz_used[-1])
+            idx = np.concatenate([[pk], idx])
+        if X.shape[0] > 1:
+            # interval ending at row r: a control period, (nsub − 1) steps for r = 1
+            b = idx[1:]
+            h = np.where(b == 1, (lay.nsub - 1) * lay.step, lay.h)
+            self._integrate(X, qc, z_used, fz_used, h, self.terms)
+            self.rows += X.shape[0] - 1
+        self._prev = (X[-1], qc[-1], z_used[-1], fz_used[-1], idx[-1])
 
-    def _state(self, row, z, fz_prev):
+    def _state(self, q, v, row, z, fz_prev):
         lay = self.layout
-        q, v = row[lay.q_adr], row[lay.v_adr]
-        L = row[lay.al_adr]
-        defl = z + lay.tire_r0 - L[lay.tire_act]
+        L = row[lay.sl["l"]]
+        defl = z + lay.tire_r0 - L[lay.l_tire]
         e_spring = 0.0
         if lay.spring_act.size:
             r, _ = _spring_law(lay, np.atleast_2d(fz_prev))
-            K, Ls, _ = _spring_state(lay, r[0], L[lay.spring_act])
-            e_spring = float(np.sum(0.5 * K * (L[lay.spring_act] - Ls) ** 2))
+            Ls_ = L[lay.l_spring]
+            K, Ls, _ = _spring_state(lay, r[0], Ls_)
+            e_spring = float(np.sum(0.5 * K * (Ls_ - Ls) ** 2))
         return stored_energy(self.setup, q, v, defl, e_spring)
 
-    def _add(self, key, value):
-        self.terms[key] = self.terms.get(key, 0.0) + float(value)
+    @staticmethod
+    def _put(terms, key, value):
+        terms[key] = terms.get(key, 0.0) + float(value)
 
-    def _integrate(self, sd, qc, z_used, fz_used):
-        """Steps between consecutive rows of ``sd`` (force of the first row, trapezoid velocity)."""
+    def _integrate(self, X, qc, z_used, fz_used, h, terms):
+        """Intervals between consecutive compact rows ``X`` (force of the first row, trapezoid
+        velocity), ``h`` [s] each."""
         lay = self.layout
-        n = sd.shape[0] - 1
-        if n < 1:
-            return
-        self.rows += n
-        h = lay.h
+        put = self._put
+        n = X.shape[0] - 1
         a, b = slice(0, n), slice(1, n + 1)
-        v = sd[:, lay.v_adr]  # per joint = per dof (1-dof joints)
-        vd = np.zeros((n + 1, self.setup.model.nv))
-        vd[:, lay.jnt_dof] = v
-        w = np.zeros_like(vd)  # the frame velocity of each dof
-        w[:, lay.root_dof] = lay.speed
-        w[:, lay.road_dof] = vd[:, lay.road_dof]
-        vp = vd - w
+        hc = h[:, None]
+        sl = lay.sl
+        vp = X[:, sl["v"]] - lay.w  # the measured dofs in the travelling frame
+        if lay.road_col.size:
+            vp[:, lay.road_col] = 0.0
         vbar = 0.5 * (vp[a] + vp[b])
         # joint damping (declared; the load-scaled patches' from their law), implicit with one step a period
-        D = np.broadcast_to(lay.dof_damping, (n, vd.shape[1])).copy()
-        F = sd[:, lay.f_adr]
-        fz = F[:, lay.tire_act]
+        F = X[:, sl["f"]]
+        fz = F[:, lay.f_tire]
+        Lv = X[:, sl["av"]]
+        L = X[:, sl["l"]]
         if lay.spring_act.size:
             r_all, c_all = _spring_law(lay, fz_used)  # rows 0 … n
             has = lay.spring_dof >= 0
-            D[:, lay.spring_dof[has]] = c_all[:n, has]
         if lay.implicit:
-            p_damp = D * vp[b] * vbar
+            p = vp[b] * vbar
         else:
-            p_damp = D * 0.5 * (vp[a] ** 2 + vp[b] ** 2)
-        self._add("joint_damping", h * p_damp.sum())
-        # tendon damping (explicit)
-        if lay.tv_adr.size:
-            tv = sd[:, lay.tv_adr]
-            self._add("tendon_damping", h * np.sum(lay.ten_c * tv[a] * 0.5 * (tv[a] + tv[b])))
-        # constraints: friction losses, limits
-        if np.isfinite(qc).all():
-            self._add("friction_and_stops", -h * np.sum(qc[a] * vbar))
+            p = 0.5 * (vp[a] ** 2 + vp[b] ** 2)
+        D = lay.dof_damping
+        if lay.spring_act.size and lay.spring_col.size:
+            Dp = np.broadcast_to(D, p.shape).copy()
+            Dp[:, lay.spring_col] = c_all[:n, has]
+            put(terms, "joint_damping", np.sum(hc * Dp * p))
         else:
-            self._add("friction_and_stops", np.nan)
-        # actuators
-        Lv = sd[:, lay.av_adr]
-        L = sd[:, lay.al_adr]
+            put(terms, "joint_damping", np.sum(hc * (p @ D[:, None])) if D.size else 0.0)
+        # tendon damping (explicit); a semi-active damper's tendon goes with its actuator
+        if lay.ten_id.size:
+            tv = X[:, sl["tv"]]
+            pt = np.sum(hc * tv[a] * 0.5 * (tv[a] + tv[b]), axis=0) * lay.ten_c
+            for name, val in zip(lay.ten_elem, pt, strict=True):
+                put(terms, name, val)
+        # constraints: friction losses, limits (only the measured dofs carry any: else NaN in result)
+        put(terms, "friction_and_stops", -np.sum(hc * qc[a] * vbar))
         # tires: the road end jumps by Δz_r at each instant; spring part k δ̄ Δz_r (δ̄ the mean of the
         # rows' deflections: with the step's hub work F v̄ h the tire's ledger then closes exactly),
         # damper part F_d Δz_r with F_d = F − k δ the damper force of the step; dissipation
         # F_d (Δz_r − v̄_h h) (the road's own displacement: a wrong road velocity in the controls
         # shows as a negative dissipation)
-        t = lay.tire_act
         dz = z_used[b] - z_used[a]
         Ft = fz[a]
-        defl = z_used + lay.tire_r0 - L[:, t]
+        Lt = L[:, lay.l_tire]
+        vh = Lv[:, lay.v_tire]
+        defl = z_used + lay.tire_r0 - Lt
         contact = Ft > 0
         Fd = np.where(contact, Ft - lay.tire_k * defl[a], 0.0)
         if lay.nsub == 1:
             after = defl[b]
         else:  # the jump comes one step after the row: the deflection just after it, hub extrapolated
-            after = z_used[b] + lay.tire_r0 - L[a][:, t] - lay.step * Lv[a][:, t]
+            after = z_used[b] + lay.tire_r0 - Lt[a] - lay.step * vh[a]
         Fs = np.where(contact, lay.tire_k * 0.5 * (defl[a] + after), 0.0)
-        vh = Lv[:, t]
-        self._add("road_tires", np.sum((Fs + Fd) * dz))
-        self._add("tires", np.sum(Fd * (dz - h * 0.5 * (vh[a] + vh[b]))))
+        put(terms, "road_tires", np.sum((Fs + Fd) * dz))
+        put(terms, "tires", np.sum(Fd * (dz - hc * 0.5 * (vh[a] + vh[b]))))
         # load-scaled springs: damping, and the stiffness changes at the instants (the hooks' work)
         if lay.spring_act.size:
-            s = lay.spring_act
-            K, Ls, C = _spring_state(lay, r_all, L[:, s])
-            Lvs = Lv[:, s]
-            self._add("tire_springs", h * np.sum(C[a] * Lvs[a] * 0.5 * (Lvs[a] + Lvs[b])))
-            Ls_next = L[b][:, s]
+            K, Ls, C = _spring_state(lay, r_all, L[:, lay.l_spring])
+            Lvs = Lv[:, lay.v_spring]
+            put(terms, "tire_springs", np.sum(hc * C[a] * Lvs[a] * 0.5 * (Lvs[a] + Lvs[b])))
+            Ls_next = L[b][:, lay.l_spring]
             e_new = 0.5 * K[b] * (Ls_next - Ls[b]) ** 2
             e_old = 0.5 * K[a] * (Ls_next - Ls[a]) ** 2
-            self._add("load_scaling", np.sum(e_new - e_old))
+            put(terms, "load_scaling", np.sum(e_new - e_old))
         # road forces and the other actuators: measured power in the travelling frame
-        shift = w[:, lay.root_dof] if lay.root_dof.size else np.zeros((n + 1, 0))
         if lay.road_act.size:
-            ra = lay.road_act
-            lv = 0.5 * (Lv[a][:, ra] + Lv[b][:, ra]) - 0.5 * (shift[a] + shift[b]) @ lay.moment[ra].T
-            self._add("road_forces", h * np.sum(F[a][:, ra] * lv))
+            lv = 0.5 * (Lv[a][:, lay.v_road] + Lv[b][:, lay.v_road]) - lay.shift_road
+            put(terms, "road_forces", np.sum(hc * F[a][:, lay.f_road] * lv))
         if lay.other_act.size:
-            oa = lay.other_act
-            lv = 0.5 * (Lv[a][:, oa] + Lv[b][:, oa]) - 0.5 * (shift[a] + shift[b]) @ lay.moment[oa].T
-            p = -h * np.sum(F[a][:, oa] * lv, axis=0)
-            for kind, val in zip(lay.other_kind, p, strict=True):
-                self._add(kind, val)
+            lv = 0.5 * (Lv[a][:, lay.v_other] + Lv[b][:, lay.v_other]) - lay.shift_other
+            p = -np.sum(hc * F[a][:, lay.f_other] * lv, axis=0)
+            for name, val in zip(lay.other_elem, p, strict=True):
+                put(terms, name, val)
 
     def result(self) -> dict | None:
-        """The ``energy`` block: road input, dissipated, stored change, balance error and the terms."""
+        """The ``energy`` block: road input, dissipated per element, stored change, balance error."""
         lay = self.layout
-        if lay is None or self._first is None or self.rows < 1:
+        if lay is None or self._first is None or self._prev is None:
             return None
-        sd, _, z, f = self._prev
-        last = self._state(sd, z, f)
+        d = self.setup.data
+        qf, vf = self._final if self._final is not None else (d.qpos.copy(), d.qvel.copy())
+        Xf = lay.rows(_sensordata_of_state(self.setup, qf, vf)[None, :])[0]
+        pX, pqc, pz, pf, _ = self._prev
+        t = dict(self.terms)
+        # the last row's step: its force, the end's velocity (no road jump, no new loads after it)
+        self._integrate(np.stack([pX, Xf]), pqc[None], np.stack([pz, pz]), np.stack([pf, pf]),
+                        np.array([lay.step]), t)
+        last = self._state(qf, vf, Xf, pz, pf)
         first = self._first
-        t = self.terms
+        if self._leak > 0:  # a constraint force on a dof the audit does not measure: its power is unknown
+            t["friction_and_stops"] = float("nan")
         road = t.get("road_tires", 0.0) + t.get("road_forces", 0.0)
         loads = t.get("load_scaling", 0.0)
-        diss_keys = ["joint_damping", "tendon_damping", "friction_and_stops", "tires", "tire_springs", "dampers",
-                     "leaf_friction", "drive", "other_actuators"]
-        diss = {k: t[k] for k in diss_keys if k in t}
+        skip = {"road_tires", "road_forces", "load_scaling"}
+        diss = {k: val for k, val in t.items() if k not in skip}
         dissipated = float(sum(diss.values()))
         stored = last["total"] - first["total"]
         resid = road + loads - dissipated - stored
         err = resid / road if road != 0 else float("nan")
-        sources = sorted(k for k, val in diss.items() if val < 0 and k != "other_actuators")
+        # an energy source: an element whose net dissipation over the run is negative beyond
+        # round-off (a semi-active damper, a hysteretic MR model may push briefly after a reversal)
+        scale = sum(abs(val) for val in diss.values() if np.isfinite(val)) + abs(road)
+        floor = ROUND_OFF * scale
+        sources = sorted(k for k, val in diss.items() if val < -floor)
         return {"road_input_J": road, "dissipated_J": dissipated, "stored_change_J": stored,
                 "balance_error": err, "residual_J": resid, "load_scaling_J": loads,
                 "road_tires_J": t.get("road_tires", 0.0), "road_forces_J": t.get("road_forces", 0.0),

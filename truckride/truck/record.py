@@ -57,6 +57,9 @@ class RunRecord:
     qfrc_constraint : ndarray (n + 1, nv) or None
         Generalised constraint forces of each row's step (friction losses) for the energy
         balance (:mod:`truckride.truck.energy`); None: not recorded (that term is then NaN).
+    final_state : (qpos, qvel) or None
+        The state after the run's last step (the engine's data at the end), for the energy balance's
+        end; None: not given (the audit then reads the set-up's data, where the engines leave it).
     """
 
     sensordata: np.ndarray
@@ -66,6 +69,7 @@ class RunRecord:
     hub_x: np.ndarray
     engine: str
     qfrc_constraint: np.ndarray | None = None
+    final_state: tuple | None = None
 
 
 def concat_records(a: RunRecord, b: RunRecord) -> RunRecord:
@@ -75,7 +79,8 @@ def concat_records(a: RunRecord, b: RunRecord) -> RunRecord:
     qc = (None if a.qfrc_constraint is None or b.qfrc_constraint is None
           else np.concatenate([a.qfrc_constraint, b.qfrc_constraint]))
     return RunRecord(np.concatenate([a.sensordata, b.sensordata]), fr, np.concatenate([a.damper, b.damper]),
-                     np.concatenate([a.road, b.road]), np.concatenate([a.hub_x, b.hub_x]), b.engine, qc)
+                     np.concatenate([a.road, b.road]), np.concatenate([a.hub_x, b.hub_x]), b.engine, qc,
+                     b.final_state)
 
 
 def channel_names(setup, *, leaf_force: bool = True) -> list[str]:

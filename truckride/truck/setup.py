@@ -495,6 +495,8 @@ class TruckSetup:
         self._static_acc = np.array([sd[a:a + 3] for a in self.acc_adr])
         self._static_defl = sd[self.defl_adr].copy()
         self.static_sensordata = sd.copy()
+        # energy audit (truckride.truck.energy): the state every run starts from (its stored energy)
+        self.reset_state = (d.qpos.copy(), d.qvel.copy())
         self._fz0 = d.actuator_force[self.tires.act].copy()  # static tire loads [N] (tire_fx, lateral)
         if self.spring_act.size:  # the rolling tires' friction limit as a carcass deflection
             k = -m.actuator_biasprm[self.spring_act, 1]

@@ -14,6 +14,7 @@ True
 
 from truckride.validate.core import (
            GROUPS,
+           KINDS,
            Check,
            CheckResult,
            Context,
@@ -24,5 +25,5 @@ from truckride.validate.core import (
 from truckride.validate.report import write_report
 from truckride.validate.runner import ValidationRun, load_checks, run_checks
 
-__all__ = ["GROUPS", "Check", "CheckResult", "Context", "NotAvailable", "check", "registered", "run_checks",
+__all__ = ["GROUPS", "KINDS", "Check", "CheckResult", "Context", "NotAvailable", "check", "registered", "run_checks",
            "load_checks", "ValidationRun", "write_report"]

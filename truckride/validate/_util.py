@@ -2,30 +2,32 @@
 
 from __future__ import annotations
 
-import csv
 import importlib
 from pathlib import Path
 
 import numpy as np
 
+from truckride import data as _data
 from truckride.validate.core import NotAvailable
 
-__all__ = ["DATA_DIR", "data_rows", "require_module", "plt", "sine_amplitude"]
+__all__ = ["DATA_DIR", "data_path", "data_rows", "require_module", "plt", "sine_amplitude"]
 
-#: Reference data shipped with the tests (each file names its source in its header).
-DATA_DIR = Path(__file__).resolve().parents[2] / "tests" / "data"
+#: Reference data shipped inside the package (``truckride/data``; each file names its source in its header).
+DATA_DIR = Path(str(_data.path("README.md"))).parent
+
+
+def data_path(name: str) -> Path:
+    """Path of the shipped reference file ``name`` (:mod:`truckride.data`).
+
+    A file missing from the package is a broken installation, not a missing feature: the
+    FileNotFoundError propagates and the runner reports the check as failed.
+    """
+    return _data.path(name)
 
 
 def data_rows(name: str) -> list[dict]:
-    """Rows of a ``tests/data`` CSV with ``#`` comment lines, as dicts of strings.
-
-    Raises NotAvailable when the file is not there (an installed package without the tests).
-    """
-    path = DATA_DIR / name
-    if not path.is_file():
-        raise NotAvailable(f"reference file tests/data/{name} is not present in this installation")
-    lines = [ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.strip() and not ln.startswith("#")]
-    return list(csv.DictReader(lines))
+    """Rows of a shipped reference CSV (``#`` comment lines skipped), as dicts of strings."""
+    return _data.rows(name)
 
 
 def require_module(name: str, why: str):

@@ -11,10 +11,15 @@ joints and tendons above a heavy seat block pushed by a motor) is compared with 
   the shaker test proper. Tolerance 2 %: the explicit integration of the tendon (neck and
   visceral link) damping at h = 0.5 ms, c·h/m ≈ 0.3 on the head, is the documented error
   source (``truckride.truck.options``: Euler measured +0.5 % at 4 Hz, implicitfast −22 %).
-* both against the ISO 5982-style range files in ``tests/data``. The ISO 5982:2001 tables were
+* both against the ISO 5982-style range files shipped in ``truckride/data``. The ISO 5982:2001 tables were
   not retrievable in this project: the one file shipped is an *approximation* (Fairley & Griffin
   1989 single-DOF fit of the mean normalised apparent mass of 60 subjects with a ±25 % stand-in
   band), and no seat-to-head range exists. The report says so in every row.
+
+The first three checks are *consistency* rows (:data:`truckride.validate.core.KINDS`): the MuJoCo
+rig and :func:`truckride.driver.patil_matrices` are assembled from the same links, masses and
+rates, so they test the builder's joints, tendons and the integrator, not whether the driver
+moves like a person; only the range rows compare it with people.
 """
 
 from __future__ import annotations
@@ -23,7 +28,7 @@ import math
 
 import numpy as np
 
-from truckride.validate._util import DATA_DIR, plt
+from truckride.validate._util import DATA_DIR, data_path, plt
 from truckride.validate.core import NotAvailable, check
 
 __all__: list[str] = []
@@ -38,7 +43,7 @@ def _driver():
     return load_params("realistic").driver.build()
 
 
-@check("driver", "MuJoCo driver natural frequencies vs the 7-DOF model", quick=True)
+@check("driver", "MuJoCo driver natural frequencies vs the 7-DOF model", quick=True, kind="consistency")
 def natural_frequencies(ctx):
     """Fixed-seat modes of the MuJoCo driver vs eig(K, M) of the Patil matrices."""
     import scipy.linalg
@@ -88,7 +93,7 @@ def _linearised_frf(freqs):
     return np.array(T), np.array(A)
 
 
-@check("driver", "MuJoCo driver transmissibility and apparent mass (linearised) vs the 7-DOF model", quick=True)
+@check("driver", "MuJoCo driver transmissibility and apparent mass (linearised) vs the 7-DOF model", quick=True, kind="consistency")
 def linearised_frf(ctx):
     """|T_head| and |M_app| of the linearised MuJoCo rig vs truckride.driver.driver_frf, 0.5–20 Hz."""
     from truckride.driver import driver_frf
@@ -154,7 +159,7 @@ def _shaker_run(f, a0=1.0, settle=2.0, record=2.0):
     return amp(zh) / amp(zs), amp(fs_) / a_seat
 
 
-@check("driver", "MuJoCo driver on a shaker (time stepping) vs the 7-DOF model", quick=True)
+@check("driver", "MuJoCo driver on a shaker (time stepping) vs the 7-DOF model", quick=True, kind="consistency")
 def shaker(ctx):
     """|T_head| and |M_app| from stepping MuJoCo with a sinusoidal seat vs the lumped FRF."""
     from truckride.driver import driver_frf
@@ -181,13 +186,10 @@ def shaker(ctx):
 
 @check("driver", "driver apparent mass vs ISO 5982-style range (approximation file)")
 def apparent_mass_range(ctx):
-    """Normalised apparent mass of the MuJoCo and the lumped driver vs tests/data/iso5982_apparent_mass_approx.csv."""
+    """Normalised apparent mass of the MuJoCo and the lumped driver vs truckride/data/iso5982_apparent_mass_approx.csv."""
     from truckride.driver import driver_frf, outside_ranges, read_reference_range
 
-    path = DATA_DIR / APPROX_FILE
-    if not path.is_file():
-        raise NotAvailable(f"reference file tests/data/{APPROX_FILE} is not present in this installation")
-    rng = read_reference_range(path)
+    rng = read_reference_range(data_path(APPROX_FILE))
     drv = _driver()
     f = np.geomspace(0.5, 20.0, 65)
     ref = driver_frf(drv, np.concatenate([[0.5], f]))
@@ -225,11 +227,12 @@ def apparent_mass_range(ctx):
 
 @check("driver", "seat-to-head transmissibility vs ISO 5982 range")
 def seat_to_head_range(ctx):
-    """Needs an ISO 5982 seat-to-head range table in tests/data (none is shipped)."""
-    files = sorted(p.name for p in DATA_DIR.glob("iso5982_*seat_to_head*.csv")) if DATA_DIR.is_dir() else []
+    """Needs an ISO 5982 seat-to-head range table in truckride/data (none is shipped)."""
+    files = sorted(p.name for p in DATA_DIR.glob("iso5982_*seat_to_head*.csv"))
     if not files:
-        raise NotAvailable("no ISO 5982 seat-to-head range in tests/data (the standard's tables were not retrievable "
-                           "in this project; add iso5982_seat_to_head.csv with frequency_hz,lower,mean,upper)")
+        raise NotAvailable("no ISO 5982 seat-to-head range in truckride/data (the standard's tables were not "
+                           "retrievable in this project; add iso5982_seat_to_head.csv with "
+                           "frequency_hz,lower,mean,upper)")
     from truckride.driver import outside_ranges, read_reference_range
 
     rng = read_reference_range(DATA_DIR / files[0])
@@ -238,4 +241,4 @@ def seat_to_head_range(ctx):
     rows = outside_ranges(f, np.abs(T), rng)
     frac = len(rows) / f.size
     return ctx.result("seat-to-head |T| inside the range: share outside", 100 * frac, "0 % outside",
-                      f"tests/data/{files[0]}", frac == 0.0, unit="%", details={"outside": rows})
+                      f"truckride/data/{files[0]}", frac == 0.0, unit="%", details={"outside": rows})

@@ -82,7 +82,7 @@ def bare_frame_default(ctx):
     return out
 
 
-@check("frame_modes", "torsion chain vs its exact discrete eigenvalues", quick=True)
+@check("frame_modes", "torsion chain vs its exact discrete eigenvalues", quick=True, kind="consistency")
 def torsion_chain_exact(ctx):
     """The MuJoCo twist hinges and segment roll inertias reproduce the discrete chain exactly."""
     from truckride.truck.frame_modes import compare_frame_modes
@@ -351,7 +351,7 @@ def loaded_frame(ctx):
                           "worst |difference|", 100 * e, f"<= {100 * TOL_FREQ:g} %",
                           "Hermite FE beam with the items as built (heights, distributed payload inertia): "
                           + ", ".join(f"{x:.2f}" for x in fe_built) + " Hz", e <= TOL_FREQ, unit="%",
-                          details={"modal_hz": modal, "as_built_fe_hz": fe_built},
+                          details={"modal_hz": modal, "as_built_fe_hz": fe_built}, kind="consistency",
                           notes="The modal model's loaded frame (truckride.modal.pitch_plane.frame_modes, default "
                                 "heights=True) carries the items as the MuJoCo truck welds them: point items with "
                                 "J + m·z² about the neutral axis (parallel axis: an item z above the axis moves "
@@ -423,7 +423,8 @@ def _truck_vertical_modes(params, options, f_max):
     return np.array(vert), labels, skipped
 
 
-@check("frame_modes", "loaded truck: MuJoCo whole-truck vertical modes vs the pitch-plane modal model")
+@check("frame_modes", "loaded truck: MuJoCo whole-truck vertical modes vs the pitch-plane modal model",
+       kind="consistency")
 def loaded_truck_modes(ctx):
     """Every vertical-plane mode below 30 Hz of the MuJoCo truck vs the pitch-plane model's, like physics."""
     from truckride.modal import build_pitch_plane

@@ -185,7 +185,8 @@ def _rows(ctx, res: dict, variant: str, figs: list, notes: str = "") -> list:
     return out
 
 
-@check("pitch_plane", "matched physics: MuJoCo truck vs pitch-plane modal model, single-track road", quick=True)
+@check("pitch_plane", "matched physics: MuJoCo truck vs pitch-plane modal model, single-track road", quick=True,
+       kind="consistency")
 def matched(ctx):
     """a_w and PSD peaks of the friction-free, axis-loaded MuJoCo truck vs the modal model."""
     from truckride.params import load_params
@@ -203,7 +204,8 @@ def matched(ctx):
     return out
 
 
-@check("pitch_plane", "as built: MuJoCo truck (leaf friction, items at height) vs pitch-plane modal model")
+@check("pitch_plane", "as built: MuJoCo truck (leaf friction, items at height) vs pitch-plane modal model",
+       kind="consistency")
 def as_built(ctx):
     """The realistic truck as the user gets it vs the modal model; then friction alone."""
     from truckride.params import load_params

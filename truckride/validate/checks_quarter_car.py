@@ -79,7 +79,8 @@ def _mujoco_qc():
 PLANT_DT = 1e-4  #: [s] MuJoCo step of the quarter car and the analytic plant sample (same road samples)
 
 
-@check("quarter_car", "MuJoCo quarter car vs analytic: passive and every controller, bump and random", quick=True)
+@check("quarter_car", "MuJoCo quarter car vs analytic: passive and every controller, bump and random", quick=True,
+       kind="consistency")
 def mujoco_vs_analytic(ctx):
     """r.m.s. difference of the body-acceleration histories, MuJoCo vs the exact-ZOH co-simulation."""
     mq = _mujoco_qc()

@@ -28,7 +28,7 @@ Obstacles (:mod:`truckride.terrain.obstacles`)
 
 ISO 2631-5:2004 (:mod:`truckride.comfort.iso2631_5`)
     The x/y and z spine models on the shock test signal against the reference responses in
-    Chrono's unit test (``tests/data/iso2631_5_shock_test_signal.csv``); the dose algebra
+    Chrono's unit test (``truckride/data/iso2631_5_shock_test_signal.csv``); the dose algebra
     D = (Σ A_i⁶)^(1/6), D_kd = D_k (t_d/t_m)^(1/6), S_ed and factor R in closed form. Every row
     names the edition (2004); the 2018 edition's method is not implemented.
 

@@ -1,6 +1,6 @@
 """Group ``standards``: ISO 2631-1 weightings, ISO 8041-1 test signals, ISO 8608 roads.
 
-References (files in ``tests/data`` name their sources in their headers):
+References (files in ``truckride/data`` name their sources in their headers):
 
 * ISO 8041-1:2017 Annex B — weighting factors at the exact band centres, 4 significant figures
   (``iso8041_annexB.csv``): the analogue definitions (ISO 2631-1 Annex A) must reproduce every

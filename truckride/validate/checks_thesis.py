@@ -17,6 +17,12 @@ models) the notes explain the reason — the claim is not bent to fit.
   "RMS weighted").
 * Chapter 4 (§4.7–4.8): the controller ranking on the bump input, from
   :func:`truckride.studies.quarter_car.study` when that module is present.
+
+Row kinds (:data:`truckride.validate.core.KINDS`): a chapter-3 claim "at most h hours" met by an
+allowed exposure of 0 h — the response is above the ISO table's 1 min level, the end of its scale —
+is *not discriminating*: any truck at least that harsh meets it, so it says nothing about agreement
+with the thesis (nor does an "at least h hours" met beyond the 24 h end, ``inf``).  The exposure
+table row is a did-it-run row (not discriminating); it carries the table and its notes.
 """
 
 from __future__ import annotations
@@ -137,11 +143,19 @@ def ch3_exposure(ctx):
         # the governing (shortest) exposure among the responses the statement is about
         ours = min(row[k] for k in keys)
         ok = ours >= h if rel == ">=" else ours <= h
+        # met only because ours is at the end of the ISO scale (0 h: above the 1 min level; inf: beyond 24 h)
+        saturated = ok and (ours == 0.0 if rel == "<=" else not np.isfinite(ours))
         governing = min(keys, key=lambda k: row[k])
         out.append(ctx.result(f"H{'ABCD'.index(cls) + 1} ({cls}) at {v} km/h, {which}: shortest allowed exposure",
                               float(ours), f"{rel} {h:g} h (thesis statement)", f"thesis {text}", ok, unit="h",
                               details={k: row[k] for k in keys},
-                              notes="" if ok else
+                              kind="not discriminating" if saturated else "validation",
+                              notes=("Not discriminating: our allowed exposure is 0 h (the response is above the "
+                                     "ISO table's 1 min level, the end of its scale), which meets 'at most "
+                                     f"{h:g} h' for any truck at least this harsh; agreement with the thesis' "
+                                     f"{h:g} h is not shown." if saturated and rel == "<=" else
+                                     "Not discriminating: our allowed exposure is beyond the 24 h end of the ISO "
+                                     "table." if saturated else "") if ok else
                               f"Governed by {governing} ({row[governing]:.3g} h). The thesis truck as printed "
                               "(50 kg stiffly sprung axles, its seat) rides harder than its statements imply, and "
                               "the thesis plots weighted band values against the unweighted 1978 curves; see the "
@@ -167,7 +181,9 @@ def ch3_exposure(ctx):
                           len(tab), "16 cases, every time finite or > 24 h", "—",
                           all(all(x >= 0 for x in r.values()) for r in hours.values()) and len(tab) == 16,
                           unit="cases", details={"hours": tab, "hours_realistic_truck": _tab(real)}, figures=figs,
-                          notes="Our truck is the thesis parameter set (thesis.toml, incl. its 50 kg unsprung masses). "
+                          kind="not discriminating",
+                          notes="A did-it-run row (not discriminating): it carries the table, not a comparison. "
+                                "Our truck is the thesis parameter set (thesis.toml, incl. its 50 kg unsprung masses). "
                                 "Band r.m.s. are unweighted (the 1978 boundary curves carry the frequency dependence); "
                                 "the thesis plots 'RMS weighted' values against the same curves, which would lengthen "
                                 "its exposure times below 4 Hz and above 8 Hz. Its statements are partly "

@@ -16,6 +16,21 @@ Statuses
   A skip is never a pass.
 * an exception other than :class:`NotAvailable` inside a check is a *failure* (status
   ``failed``, the error in ``details``): a broken model must not look like a missing one.
+
+Kinds (what a pass is worth; :data:`KINDS`)
+-------------------------------------------
+* ``validation`` — the model against something outside truckride: a closed form of the physics,
+  a standard's table or test signal, a published measurement, a thesis statement.
+* ``consistency`` — two truckride implementations of the *same* model from the same parameters
+  (MuJoCo vs the lumped or modal model assembled from the same links): it catches builder and
+  solver bugs, and says nothing about whether the model is right.
+* ``not discriminating`` — a row that this model could not have failed: a did-it-run check, or an
+  inequality satisfied only because the model's value sits at the end of the reference's scale
+  (an allowed exposure of 0 h against "at most 1.5 h").
+
+A check declares the kind of its rows (:func:`check`, default ``validation``); a row may set its
+own (``ctx.result(..., kind=...)``).  Every kind can fail and a failure fails the run; only
+``validation`` passes are counted as validation in the summary.
 """
 
 from __future__ import annotations
@@ -28,11 +43,20 @@ from pathlib import Path
 
 from truckride.errors import InputError
 
-__all__ = ["GROUPS", "CheckResult", "NotAvailable", "Check", "Context", "check", "registered", "clear_registry"]
+__all__ = ["GROUPS", "KINDS", "CheckResult", "NotAvailable", "Check", "Context", "check", "registered", "clear_registry"]
 
 #: Check groups, in report order (issue 6 §1–6).
 GROUPS = ("frame_modes", "pitch_plane", "driver", "quarter_car", "standards", "road_events", "thesis", "realism",
           "stationarity")
+
+#: Row kinds, see the module docstring: what a pass is worth.
+KINDS = ("validation", "consistency", "not discriminating")
+
+
+def _check_kind(kind) -> str:
+    if kind not in KINDS:
+        raise InputError(f"check kind {kind!r} is unknown; allowed: {', '.join(map(repr, KINDS))}")
+    return kind
 
 
 class NotAvailable(Exception):  # noqa: N818 - reads as "raise NotAvailable(why)"
@@ -69,6 +93,9 @@ class CheckResult:
         For a skipped check: what is missing.
     duration_s : float
         Wall time of the check function that produced it [s].
+    kind : str or None
+        One of :data:`KINDS`; None: the kind its check was registered with (the runner fills it
+        in; ``"validation"`` outside a run).
     """
 
     name: str
@@ -83,10 +110,13 @@ class CheckResult:
     notes: str = ""
     skip_reason: str = ""
     duration_s: float = 0.0
+    kind: str | None = None
 
     def __post_init__(self):
         if self.group not in GROUPS:
             raise InputError(f"check group {self.group!r} is unknown; allowed: {', '.join(GROUPS)}")
+        if self.kind is not None:
+            _check_kind(self.kind)
         if self.passed is not None:
             self.passed = bool(self.passed)
         if isinstance(self.measured, float) and not math.isfinite(self.measured) and self.passed:
@@ -97,6 +127,16 @@ class CheckResult:
     def status(self) -> str:
         """``"passed"``, ``"failed"`` or ``"skipped"``."""
         return "skipped" if self.passed is None else "passed" if self.passed else "failed"
+
+    @property
+    def row_kind(self) -> str:
+        """:attr:`kind`, ``"validation"`` when not set."""
+        return self.kind or "validation"
+
+    @property
+    def validation_pass(self) -> bool:
+        """True for a passed ``validation`` row — the only pass the summary counts as validation."""
+        return self.status == "passed" and self.row_kind == "validation"
 
     def measured_text(self) -> str:
         """``measured`` with its unit, 4 significant digits."""
@@ -111,6 +151,8 @@ class CheckResult:
         tag = {"passed": "PASS", "failed": "FAIL", "skipped": "SKIP"}[self.status]
         if self.status == "skipped":
             return f"[{tag}] {self.group}: {self.name} — not available yet: {self.skip_reason}"
+        if self.row_kind != "validation":
+            tag = f"{tag}, {self.row_kind}"
         return (f"[{tag}] {self.group}: {self.name}: measured {self.measured_text()}; "
                 f"tolerance {self.tolerance}; reference {self.reference}")
 
@@ -124,25 +166,28 @@ class Check:
     fn: Callable
     quick: bool
     doc: str
+    kind: str = "validation"
 
 
 _REGISTRY: dict[str, Check] = {}
 
 
-def check(group: str, name: str, *, quick: bool = False) -> Callable:
+def check(group: str, name: str, *, quick: bool = False, kind: str = "validation") -> Callable:
     """Register a check function under ``group`` with a unique ``name``.
 
     ``quick=True``: part of ``truckride validate --quick`` (what CI runs; each such check must
-    take seconds, not minutes). The function gets a :class:`Context` (``ctx.quick`` tells it
+    take seconds, not minutes). ``kind``: one of :data:`KINDS`, the kind of the rows it returns
+    unless a row sets its own. The function gets a :class:`Context` (``ctx.quick`` tells it
     which variant to run) and returns one :class:`CheckResult` or a list of them.
     """
     if group not in GROUPS:
         raise InputError(f"check group {group!r} is unknown; allowed: {', '.join(GROUPS)}")
+    _check_kind(kind)
 
     def deco(fn):
         if name in _REGISTRY and _REGISTRY[name].fn is not fn:
             raise InputError(f"check {name!r} is registered twice")
-        _REGISTRY[name] = Check(name, group, fn, quick, (fn.__doc__ or "").strip())
+        _REGISTRY[name] = Check(name, group, fn, quick, (fn.__doc__ or "").strip(), kind)
         return fn
 
     return deco

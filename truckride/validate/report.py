@@ -18,7 +18,7 @@ import numpy as np
 
 from truckride._io import atomic_write, write_json
 from truckride.errors import InputError
-from truckride.validate.core import GROUPS
+from truckride.validate.core import GROUPS, KINDS
 from truckride.validate.runner import ValidationRun
 
 __all__ = ["GROUP_TITLES", "jsonable", "run_metadata", "results_dict", "write_report", "markdown"]
@@ -104,7 +104,9 @@ def results_dict(run: ValidationRun, meta: dict | None = None) -> dict:
         "exit_rule": ("quick: exit 0 when no check failed (skips listed); full: exit 0 only when every "
                       "check ran and passed"),
         "counts": {s: run.count(s) for s in ("passed", "failed", "skipped")} | {"not_run": len(run.not_run)},
-        "results": [dataclasses.asdict(r) | {"status": r.status} for r in run.results],
+        # what a pass is worth (truckride.validate.core, "Kinds"): only validation passes validate
+        "counts_by_kind": {k: {s: run.count(s, k) for s in ("passed", "failed", "skipped")} for k in KINDS},
+        "results": [dataclasses.asdict(r) | {"status": r.status, "kind": r.row_kind} for r in run.results],
         "not_run": [{"group": g, "name": n} for g, n in run.not_run],
     })
 
@@ -123,17 +125,26 @@ def markdown(run: ValidationRun, meta: dict) -> str:
                f"(truckride {meta['truckride']}, commit {meta['git_commit'] or 'unknown'}; Python {meta['python']}, "
                f"numpy {meta['numpy']}, scipy {meta['scipy']}, MuJoCo {meta['mujoco']}; {meta['machine']}).")
     out.append("")
-    out.append("Regenerate with `truckride validate --out docs/validation` (full run, a few minutes on 2 cores) "
-               "or `truckride validate --quick` (the CI subset, < 2 min). Exit rule: the full run exits 0 only "
+    # no time estimates here: the run's own duration is in the summary line above
+    out.append("Regenerate with `truckride validate --out docs/validation` (full run) "
+               "or `truckride validate --quick` (the CI subset). Exit rule: the full run exits 0 only "
                "when every check ran and passed (a skipped check is *not* a pass); `--quick` exits 0 when no "
                "quick check failed and lists the skips. Every number is also in `results.json`.")
     out.append("")
-    out.append("| group | passed | failed | skipped |")
-    out.append("|---|---|---|---|")
+    out.append("Kind of each row: **validation** — the model against something outside truckride (closed form, "
+               "standard, measurement, thesis); **consistency** — two truckride implementations of the same model "
+               "from the same parameters (catches builder and solver bugs, validates nothing); **not "
+               "discriminating** — a row this model could not have failed (a did-it-run check, or an inequality "
+               "met only because the model's value is at the end of the reference's scale). Only validation passes "
+               "are counted as validation; a failure of any kind fails the run.")
+    out.append("")
+    out.append("| group | validation passed | consistency passed | not discriminating | failed | skipped |")
+    out.append("|---|---|---|---|---|---|")
     for g in GROUPS:
         rs = [r for r in run.results if r.group == g]
-        out.append(f"| {g} | {sum(r.status == 'passed' for r in rs)} | {sum(r.status == 'failed' for r in rs)} | "
-                   f"{sum(r.status == 'skipped' for r in rs)} |")
+        npass = {k: sum(r.status == "passed" and r.row_kind == k for r in rs) for k in KINDS}
+        out.append(f"| {g} | {npass['validation']} | {npass['consistency']} | {npass['not discriminating']} | "
+                   f"{sum(r.status == 'failed' for r in rs)} | {sum(r.status == 'skipped' for r in rs)} |")
     out.append("")
     for g in GROUPS:
         rs = [r for r in run.results if r.group == g]
@@ -143,15 +154,18 @@ def markdown(run: ValidationRun, meta: dict) -> str:
         out.append(f"## {GROUP_TITLES[g]}")
         out.append("")
         if rs:
-            out.append("| check | measured | tolerance | reference | status |")
-            out.append("|---|---|---|---|---|")
+            out.append("| check | kind | measured | tolerance | reference | status |")
+            out.append("|---|---|---|---|---|---|")
             for r in rs:
                 if r.status == "skipped":
-                    out.append(f"| {_cell(r.name)} | — | — | — | {icon['skipped']}: not available yet: "
-                               f"{_cell(r.skip_reason)} |")
+                    out.append(f"| {_cell(r.name)} | {r.row_kind} | — | — | — | {icon['skipped']}: not available "
+                               f"yet: {_cell(r.skip_reason)} |")
                 else:
-                    out.append(f"| {_cell(r.name)} | {_cell(r.measured_text())} | {_cell(r.tolerance)} | "
-                               f"{_cell(r.reference)} | {icon[r.status]} |")
+                    status = icon[r.status]
+                    if r.status == "passed" and r.row_kind == "not discriminating":
+                        status = "➖ not counted"
+                    out.append(f"| {_cell(r.name)} | {r.row_kind} | {_cell(r.measured_text())} | "
+                               f"{_cell(r.tolerance)} | {_cell(r.reference)} | {status} |")
             out.append("")
         seen_notes, seen_figs = set(), set()
         for r in rs:

@@ -25,7 +25,7 @@ import traceback
 from dataclasses import dataclass, field
 
 from truckride.errors import InputError
-from truckride.validate.core import GROUPS, CheckResult, Context, NotAvailable, registered
+from truckride.validate.core import GROUPS, KINDS, CheckResult, Context, NotAvailable, registered
 
 __all__ = ["CHECK_MODULES", "ValidationRun", "load_checks", "run_checks"]
 
@@ -58,8 +58,9 @@ class ValidationRun:
     not_run: list = field(default_factory=list)
     duration_s: float = 0.0
 
-    def count(self, status: str) -> int:
-        return sum(r.status == status for r in self.results)
+    def count(self, status: str, kind: str | None = None) -> int:
+        """Rows with ``status``; with ``kind``, only rows of that kind (:data:`~.core.KINDS`)."""
+        return sum(r.status == status and (kind is None or r.row_kind == kind) for r in self.results)
 
     @property
     def ok(self) -> bool:
@@ -74,8 +75,13 @@ class ValidationRun:
         why = ""
         if not self.ok and not self.count("failed"):
             why = " (full run: skipped checks count as not passed)"
-        return (f"validate ({mode}): {verdict}{why} — {self.count('passed')} passed, {self.count('failed')} failed, "
-                f"{self.count('skipped')} skipped, {len(self.not_run)} not run, {self.duration_s:.1f} s")
+        # only validation passes are counted as passes; the other kinds are named apart (core: Kinds)
+        extra = [f"{n} {k} passes" if k == "consistency" else f"{n} {k}"
+                 for k in KINDS[1:] if (n := self.count("passed", k))]
+        apart = f" (+ {', '.join(extra)}: not counted as validation)" if extra else ""
+        return (f"validate ({mode}): {verdict}{why} — {self.count('passed', 'validation')} validation passes{apart}, "
+                f"{self.count('failed')} failed, {self.count('skipped')} skipped, {len(self.not_run)} not run, "
+                f"{self.duration_s:.1f} s")
 
 
 def _as_list(out) -> list:
@@ -142,6 +148,8 @@ def run_checks(*, quick: bool = False, out_dir=None, groups=None, progress=None,
         dt = time.perf_counter() - t1
         for r in out:
             r.duration_s = dt / len(out)
+            if r.kind is None:
+                r.kind = c.kind
             results.append(r)
             if progress is not None:
                 progress(r.line())

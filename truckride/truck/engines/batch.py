@@ -135,7 +135,8 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
         what = "compiled plugin" if plugin is not None else "compiled, passive"
         engine = f"batch ({ns} trucks, {nthread} threads, {what})"
         return _signals(setups, tables, rec_sd, rec_qc if leaf_forces else None, rec_damp, engine, meta, output_rate,
-                        rec_fric=rec_fric if leaf_forces else None)
+                        rec_fric=rec_fric if leaf_forces else None,
+                        final=[(s.data.qpos.copy(), s.data.qvel.copy()) for s in setups])
     if stepped:
         raise InputError(f"{s0.stepped}: the batch engine runs such trucks with a compiled plugin only; "
                          "run them one by one (engine 'compiled' or 'python-loop')")
@@ -172,12 +173,15 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
         fleet = _Fleet(setups)
         _plugin_loop(b, setups, plugin, fleet, U, n, rec_sd, rec_qc, rec_damp)
         engine = f"batch ({ns} trucks, {nthread} threads, vectorised plugin)"
-    return _signals(setups, tables, rec_sd, rec_qc if leaf_forces else None, rec_damp, engine, meta, output_rate)
+    final = list(zip(b.bind("qpos").copy(), b.bind("qvel").copy(), strict=True))  # the energy balance's ends
+    return _signals(setups, tables, rec_sd, rec_qc if leaf_forces else None, rec_damp, engine, meta, output_rate,
+                    final=final)
 
 
-def _signals(setups, tables, rec_sd, rec_qc, rec_damp, engine, meta, output_rate, rec_fric=None) -> list:
+def _signals(setups, tables, rec_sd, rec_qc, rec_damp, engine, meta, output_rate, rec_fric=None,
+             final=None) -> list:
     """One ``Signals`` per truck from the fleet's records (``rec_qc`` None: no leaf forces; ``rec_fric``:
-    the Fancher leaves' friction, recorded by the kernel)."""
+    the Fancher leaves' friction, recorded by the kernel; ``final``: each truck's state after the run)."""
     sigs = []
     ns = len(setups)
     for i, s in enumerate(setups):
@@ -187,7 +191,8 @@ def _signals(setups, tables, rec_sd, rec_qc, rec_damp, engine, meta, output_rate
         else:
             fric = friction_from_qfrc(s, rec_qc[i]) if rec_qc is not None else None
         hx, z, _ = tables[i]
-        rec = RunRecord(rec_sd[i], fric, rec_damp[i], z, hx, engine, None if rec_qc is None else rec_qc[i])
+        rec = RunRecord(rec_sd[i], fric, rec_damp[i], z, hx, engine, None if rec_qc is None else rec_qc[i],
+                        None if final is None else final[i])
         sigs.append(to_signals(s, rec, {"batch": f"{i}/{ns}", **(meta or {})}, output_rate))
     return sigs
 

@@ -394,6 +394,8 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
         fric = rec_fric[:rows].copy() if fan else friction_from_qfrc(setup, rec_qc[:rows])
         part = RunRecord(rec_sd[:rows], fric, rec_damp[:rows], road_blk[:rows], hub_blk[:rows], "compiled",
                          rec_qc[:rows] if keep else rec_qc[:rows].copy())
+        if k0 + rows - 1 == n:  # the last rows: the state after the last step (the energy balance's end)
+            part.final_state = (d.qpos.copy(), d.qvel.copy())
         if log is not None and plug:
             r0 = 1 if k0 == 0 else 0  # the equilibrium row is not a control instant
             # one row per period, as the Python ECU logs them: rows of fresh block copies (a per-row

@@ -179,6 +179,8 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
             rec_road[:rows], rec_hubx[:rows] = road_blk[:rows], hub_blk[:rows]
         part = RunRecord(rec_sd[:rows], rec_fric[:rows], rec_damp[:rows], rec_road[:rows], rec_hubx[:rows],
                          "python-loop", rec_qc[:rows] if keep else rec_qc[:rows].copy())
+        if k0 + rows - 1 == n:  # the last rows: the state after the last step (the energy balance's end)
+            part.final_state = (d.qpos.copy(), d.qvel.copy())
         if on_chunk is not None:
             on_chunk(k0, part)
         return part

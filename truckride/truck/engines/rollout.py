@@ -181,4 +181,4 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
     if not keep:
         return None
     hx, z, _ = sched.rows(0, n + 1)
-    return RunRecord(rec_sd, rec_fr, np.zeros((n + 1, nc)), z, hx, "rollout", rec_qc)
+    return RunRecord(rec_sd, rec_fr, np.zeros((n + 1, nc)), z, hx, "rollout", rec_qc, (d.qpos.copy(), d.qvel.copy()))

@@ -68,25 +68,59 @@ def add_sensors(spec, sites, corners, sae_corners=(), axles=(), *, energy: bool 
 
 
 def add_energy_sensors(spec) -> None:
-    """The state and the forces the energy audit (:mod:`truckride.truck.energy`) integrates, read
-    by every engine with the one ``sensordata`` copy it makes per control period: per joint (all
-    1-dof) ``energy_q_<joint>`` (jointpos) and ``energy_v_<joint>`` (jointvel); per actuator
-    ``energy_f_<act>``, ``energy_v_<act>``, ``energy_l_<act>`` (force, velocity, length); per damped
-    tendon ``energy_tv_<tendon>`` (velocity).  Added last, for every element the spec has then, so
-    a new joint, actuator or damped tendon enters the audit without a change here.  Sensors
-    compute nothing MuJoCo does not compute anyway (copies of qpos, qvel and the actuator state)."""
+    """The per-period quantities the energy audit (:mod:`truckride.truck.energy`) integrates, read by
+    every engine with the one ``sensordata`` copy it makes per control period — only those it needs
+    at every period, and only where no sensor of the truck measures the same thing already (the same
+    type on the same object: ``truck_speed``, ``seat_vel``, ``leaf_<c>_vel``, ``tire_<c>_force`` serve
+    the audit too).  The state at the ends of a run (positions, all velocities) is not a sensor: the
+    audit takes it from the engines' start and final states.
+
+    * ``energy_v_<joint>`` (jointvel) of every joint with damping, friction loss or limits (the
+      dissipation and the constraint power qfrc_constraint·v need no other dof); of every joint if
+      a tendon has friction loss or limits or the model has equality constraints (conservative);
+    * ``energy_tv_<tendon>`` (tendonvel) of every damped tendon;
+    * per actuator: ``energy_f_<act>`` (force) unless its gain is affine (a load-scaled spring: its
+      force is its law of length and velocity), ``energy_l_<act>`` (length) if its force has a
+      position term (a spring, a tire), and its velocity: the jointvel/tendonvel of a joint or tendon
+      transmission (× gear), else ``energy_v_<act>`` (actuatorvel).
+
+    Added last, for every element the spec has then, so a new joint, actuator or damped tendon
+    enters the audit without a change here."""
     import mujoco
     import numpy as np
 
-    S, Obj = mujoco.mjtSensor, mujoco.mjtObj
+    S, Obj, Trn = mujoco.mjtSensor, mujoco.mjtObj, mujoco.mjtTrn
     p = ENERGY_PREFIX
+    have = {(int(s.type), int(s.objtype), s.objname) for s in spec.sensors}
+
+    def need(kind, obj, name, tag):
+        key = (int(kind), int(obj), name)
+        if key not in have:
+            spec.add_sensor(name=f"{p}{tag}_{name}", type=kind, objtype=obj, objname=name)
+            have.add(key)
+
+    def limited(e):
+        return e.limited == mujoco.mjtLimited.mjLIMITED_TRUE or (
+            e.limited == mujoco.mjtLimited.mjLIMITED_AUTO and float(e.range[0]) < float(e.range[1]))
+
+    every_joint = any(t.frictionloss > 0 or limited(t) for t in spec.tendons) or len(spec.equalities) > 0
     for j in spec.joints:
-        spec.add_sensor(name=f"{p}q_{j.name}", type=S.mjSENS_JOINTPOS, objtype=Obj.mjOBJ_JOINT, objname=j.name)
-    for j in spec.joints:
-        spec.add_sensor(name=f"{p}v_{j.name}", type=S.mjSENS_JOINTVEL, objtype=Obj.mjOBJ_JOINT, objname=j.name)
-    for kind, tag in ((S.mjSENS_ACTUATORFRC, "f"), (S.mjSENS_ACTUATORVEL, "v"), (S.mjSENS_ACTUATORPOS, "l")):
-        for a in spec.actuators:
-            spec.add_sensor(name=f"{p}{tag}_{a.name}", type=kind, objtype=Obj.mjOBJ_ACTUATOR, objname=a.name)
+        if every_joint or float(np.asarray(j.damping).ravel()[0]) > 0 or j.frictionloss > 0 or limited(j):
+            need(S.mjSENS_JOINTVEL, Obj.mjOBJ_JOINT, j.name, "v")
     for t in spec.tendons:
         if np.any(np.asarray(t.damping) > 0):
-            spec.add_sensor(name=f"{p}tv_{t.name}", type=S.mjSENS_TENDONVEL, objtype=Obj.mjOBJ_TENDON, objname=t.name)
+            need(S.mjSENS_TENDONVEL, Obj.mjOBJ_TENDON, t.name, "tv")
+    for a in spec.actuators:
+        affine_gain = a.gaintype == mujoco.mjtGain.mjGAIN_AFFINE
+        position_term = (affine_gain and a.gainprm[1] != 0) or (a.biastype == mujoco.mjtBias.mjBIAS_AFFINE
+                                                                and a.biasprm[1] != 0)
+        if not affine_gain:
+            need(S.mjSENS_ACTUATORFRC, Obj.mjOBJ_ACTUATOR, a.name, "f")
+        if position_term:
+            need(S.mjSENS_ACTUATORPOS, Obj.mjOBJ_ACTUATOR, a.name, "l")
+        if a.trntype == Trn.mjTRN_JOINT:
+            need(S.mjSENS_JOINTVEL, Obj.mjOBJ_JOINT, a.target, "v")
+        elif a.trntype == Trn.mjTRN_TENDON:
+            need(S.mjSENS_TENDONVEL, Obj.mjOBJ_TENDON, a.target, "tv")
+        else:
+            need(S.mjSENS_ACTUATORVEL, Obj.mjOBJ_ACTUATOR, a.name, "v")
