@@ -84,9 +84,16 @@ def test_readme_command_runs(argv, tmp_path):
     assert "Traceback" not in r.stderr
 
 
+#: README commands a dedicated slow test already runs as written (one full validation per CI run)
+COVERED = {("validate", "--out", "docs/validation"):
+           "tests/validate/test_validate_quick.py::test_validate_full_runs_without_crashing"}
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("argv", COMMANDS, ids=[" ".join(a)[:60] for a in COMMANDS])
 def test_readme_command_runs_as_written(argv, tmp_path):
+    if tuple(argv) in COVERED:
+        pytest.skip(f"run as written by {COVERED[tuple(argv)]}")
     (tmp_path / "examples").symlink_to(ROOT / "examples")
     (tmp_path / "docs").mkdir()
     r = _run(argv, tmp_path)

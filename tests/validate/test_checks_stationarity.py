@@ -35,10 +35,5 @@ def test_quick_subset_runs_and_reports():
     assert "F_x off" in rows[1].name and rows[1].passed, rows[1].notes
 
 
-@pytest.mark.slow
-def test_full_group_runs():
-    """Every row of the full group runs (24 drives of 300 s: several minutes)."""
-    for c in _checks():
-        rows = c.fn(Context(quick=False, group="stationarity"))
-        rows = rows if isinstance(rows, list) else [rows]
-        assert all(r.status in ("passed", "failed") for r in rows)
+# the full group runs (and must pass) in the full validation: tests/validate/test_validate_quick.py
+# test_validate_full_runs_without_crashing (one full run in the slow tier, not two)

@@ -42,3 +42,7 @@ def test_validate_full_runs_without_crashing(tmp_path):
     assert not crashed, crashed
     assert {r["group"] for r in data["results"]} == set(GROUPS)
     assert all(r["notes"] for r in data["results"] if r["status"] == "failed")  # every failure explained
+    # the shipped trucks' responses are stationary: every row of the stationarity group passes
+    stat = [r for r in data["results"] if r["group"] == "stationarity"]
+    assert stat and all(r["status"] == "passed" for r in stat), [(r["name"], r["status"]) for r in stat
+                                                                 if r["status"] != "passed"]
