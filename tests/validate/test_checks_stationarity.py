@@ -1,7 +1,6 @@
 """Group ``stationarity`` (truckride.validate.checks_stationarity): registered, its quick subset runs
 (the realistic truck, 100 s of class C, with and without the longitudinal tire forces)."""
 
-import pytest
 
 from truckride.validate.core import GROUPS, Context, registered
 from truckride.validate.runner import load_checks
