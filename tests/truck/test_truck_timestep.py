@@ -61,11 +61,24 @@ def test_unstable_explicit_step_is_refused():
 
 
 def _seat_aw(params, cls, kmh, h, T=10.0):
+    """Seat a_w (x, y, z) at the chosen step (``h`` None, 1 ms control period) or of the reference
+    at step ``h`` with its control period equal to the step, decimated to 1 kHz (anti-alias FIR).
+
+    Why the reference's period is its step: the engines record each period's sensors at the start
+    of its *last* step, t_k + T_c − h.  The seat's x and y accelerations carry a direct feedthrough
+    of the held (zero-order-hold) tire controls — a tire force on an axle whose roll centre is off
+    its centre of mass, or along the rigid fore-aft chain, jerks the whole tree at once — so within a
+    held period the seat's x/y acceleration has a ramp, and a point sample 0.75 ms into it differs
+    from the 1 ms run's sample at the period's start by far more than the step's error (measured,
+    class C 60 km/h, realistic set, 1 ms against a 0.25 ms run on the 1 ms period: seat y +0.46 % with
+    the last sub-step sampled, −0.27 % with the first, +0.10 % with the period's mean; C 90 km/h
+    +0.62 / −0.53 / +0.05 %).  With the road and the hooks at the reference's own step the
+    reference is the band-limited response itself: seat y −0.002 % (C 60), −0.04 % (D 90)."""
     V = kmh / 3.6
     road = to_heightfield(generate_road(cls, length=hfield_length(V, T, vehicle_length=params.frame.length,
                                                                   margin=4.0), dx=0.05, seed=1), cell_y=0.25)
-    s = TruckSimulation(params, road, speed=V, duration=T, options=BuildOptions(timestep=h)).run(
-        leaf_forces=False).after(2.0)
+    s = TruckSimulation(params, road, speed=V, duration=T, control_period=1e-3 if h is None else h,
+                        options=BuildOptions(timestep=h)).run(leaf_forces=False, output_rate=1000.0).after(2.0)
     return [evaluate(s[f"seat_acc_{a}"], s.fs, axis=a, location="seat", spectrum=False).a_w for a in "xyz"]
 
 
@@ -86,14 +99,16 @@ def test_accuracy_gate_chosen_step_vs_quarter_millisecond(cls, kmh):
 
 def test_accuracy_of_the_chosen_step_with_the_cargo_body_on_mounts():
     """The built-in set (cargo body on four subframe mount pairs, rolling tires with lateral freedom,
-    Fancher leaves) at its chosen 1 ms against 0.25 ms, class C 60 km/h, measured: seat x +0.35 %,
-    y +0.50 %, z −0.25 % (+0.11 / +0.16 / −0.13 % at 0.5 ms: first order in the step).  With Coulomb
-    leaves seat z was −1.4 % (their stick–slip converges at first order through its switches); the
-    seat y error is the rolling tires' contact patches, their carcass spring taken explicitly
-    (standing tires +0.06 %).  Rule 4 of truckride.truck.timestep (eigenvalues to 80 Hz within 10 %)
-    sees neither; asserted at 0.6 / 1 / 0.5 %, open items for the step choice (0.5 ms would halve
-    the speed)."""
+    Fancher leaves) at its chosen 1 ms against 0.25 ms (:func:`_seat_aw`), class C 60 km/h, measured:
+    seat x +0.18 %, y +0.01 %, z −0.35 % (C 90: +0.13 / +0.02 / −0.65; D 60: +0.18 / −0.04 / −0.51;
+    D 90: +0.14 / −0.07 / −1.27).  The former "+0.50 % in y, the contact patches' explicit carcass
+    spring" was the reference's sampling instant (see :func:`_seat_aw`), not the patches; seat x was
+    +0.32 % while the Fancher hook read the leaf lengths of the step's starting state (one step late;
+    TruckSetup.fancher_step now takes the new state's).  Seat z on the rough, fast roads is the open
+    item: the linearised truck shows it 11–13 % low in the 4–16 Hz bands at 1 ms (Euler's explicit
+    velocity terms, not yet traced).  With Coulomb leaves seat z was −1.4 % (their stick–slip
+    converges at first order through its switches).  Asserted at 0.3 / 0.3 / 0.5 %."""
     chosen = _seat_aw(P, "C", 60, None)
     ref = _seat_aw(P, "C", 60, 2.5e-4)
     for axis, a, b in zip("xyz", chosen, ref, strict=True):
-        assert a == pytest.approx(b, rel={"x": 6e-3, "y": 1e-2, "z": 5e-3}[axis]), axis
+        assert a == pytest.approx(b, rel={"x": 3e-3, "y": 3e-3, "z": 5e-3}[axis]), axis

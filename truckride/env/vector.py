@@ -96,6 +96,7 @@ class VectorRide:
         self._lat = (b.bind("actuator_force"), b.bind("actuator_length"), b.bind("qpos")) if s0.load_scaled else None
         # Fancher leaves: each truck's friction after every physics step (TruckSetup.fancher_step)
         self._ten = b.bind("ten_length") if s0.fancher is not None else None
+        self._qvel = b.bind("qvel") if s0.fancher is not None else None
         for s in self.setups:
             s.fancher_begin()
         nc = len(self.corners)
@@ -174,7 +175,7 @@ class VectorRide:
                 for _ in range(s0.nsub):
                     self.batch.step(nstep=1)
                     for i, s in enumerate(self.setups):
-                        s.fancher_step(self._ten[i], ctrl[i])
+                        s.fancher_step(self._ten[i], ctrl[i], self._qvel[i])
             self.k += 1
             if self._lat is not None:
                 af, al, qp = self._lat

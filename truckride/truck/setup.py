@@ -305,6 +305,15 @@ class TruckSetup:
                             np.array([s.friction_beta for s in s_of]))
         else:
             self.fancher = None
+        # the leaves' fixed-tendon joint coefficients (corner × dof) and the step: the Fancher hook
+        # takes the leaf lengths of the state after each step as ten_length + h Σ c_j q̇_j
+        # (TruckSetup.fancher_step; mj_step leaves ten_length at the step's starting state)
+        lcoef = np.zeros((len(self.corners), m.nv))
+        for k, t in enumerate(self.leaf_ids):
+            for w in range(int(m.tendon_adr[t]), int(m.tendon_adr[t] + m.tendon_num[t])):
+                if m.wrap_type[w] == mujoco.mjtWrap.mjWRAP_JOINT:
+                    lcoef[k, int(m.jnt_dofadr[m.wrap_objid[w]])] += float(m.wrap_prm[w])
+        self.leaf_lag = (np.ascontiguousarray(lcoef), float(m.opt.timestep))
 
     @property
     def lateral(self) -> bool:
@@ -390,21 +399,23 @@ class TruckSetup:
             return
         for _ in range(self.nsub):
             mujoco.mj_step(self.model, d)
-            self.fancher_step(d.ten_length, d.ctrl)
+            self.fancher_step(d.ten_length, d.ctrl, d.qvel)
 
-    def fancher_step(self, ten_length, ctrl) -> None:
-        """After one physics step: the Fancher leaves' friction from the tendon lengths now into the
-        motors' ``ctrl`` (:func:`truckride.truck.leaf_friction.fancher_update`, eq. 1; the engines'
-        own loops do the same), on one truck's arrays (its mjData's or a batch's bound rows)."""
+    def fancher_step(self, ten_length, ctrl, qvel) -> None:
+        """After one physics step: the Fancher leaves' friction from the leaf lengths of the new state
+        (``ten_length`` + h Σ c_j q̇_j, :attr:`leaf_lag`) into the motors' ``ctrl``
+        (:func:`truckride.truck.leaf_friction.fancher_update`, eq. 1; the engines' own loops do the
+        same), on one truck's arrays (its mjData's or a batch's bound rows)."""
         g, dp, L0, dn = self._fan_state
         fc0, kw, beta = self.fancher
+        lcoef, h = self.leaf_lag
         hook = _hooks()[1]
         if hook is not None:
-            hook(ten_length, self.leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, self.fric_act)
+            hook(ten_length, qvel, lcoef, h, self.leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, self.fric_act)
             return
         from truckride.truck.leaf_friction import fancher_update
 
-        np.subtract(ten_length[self.leaf_ids], L0, out=dn)
+        np.subtract(ten_length[self.leaf_ids] + h * (lcoef @ qvel), L0, out=dn)
         fancher_update(g, dp, dn, fc0, kw, beta, g)
         dp[:] = dn
         ctrl[self.fric_act] = -g

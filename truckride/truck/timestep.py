@@ -18,12 +18,13 @@ the largest step that
    Stability alone is not enough: Euler integrates tendon damping explicitly, and a stiffly
    damped mount (the thesis set's, ζ ≈ 1 at |λ| ≈ 600 rad/s) is stable but wrong at 1 ms.
    Measured: realistic set worst 6.6 % at 1 ms (a 33 Hz, ζ 0.56 axle mode); seat a_w within
-   0.22 % of 0.25 ms with the payload welded and a linear seat; on today's set (cargo body on
-   mounts, seat friction, rolling tires with lateral freedom, Fancher leaves) x +0.35 %, y +0.50 %,
-   z −0.25 % at 1 ms (+0.11 / +0.16 / −0.13 % at 0.5 ms): first order in the step — the rolling
-   tires' contact patches take their carcass spring explicitly (with Coulomb leaves seat z was
-   −1.4 %: the friction rows' stick–slip) — which no linear mode shows, an open item of the rule
-   (halving the step would halve the speed); thesis set 38 % at 1 ms and
+   0.22 % of 0.25 ms with the payload welded and a linear seat; on the built-in set (cargo body on
+   mounts, seat friction, rolling tires with lateral freedom, Fancher leaves) x +0.18 %, y +0.01 %,
+   z −0.35 % at 1 ms on class C at 60 km/h against a 0.25 ms reference run on its own step (a
+   reference sampled on the 1 ms period at its last sub-step read seat y 0.5 % off: the held tire
+   controls give the seat's x/y acceleration a ramp within a period); seat z on class D at 90 km/h
+   −1.27 %, which no linear mode error of rule 4 shows (with Coulomb leaves seat z was −1.4 %: the
+   friction rows' stick–slip); thesis set 38 % at 1 ms and
    16 % at 0.5 ms (seat z a_w −3.9 % and −1.4 %), 3.5 % at 0.25 ms — so the thesis set runs at
    0.25 ms.
 
@@ -31,8 +32,8 @@ Measured here (``truck_spectral_radius``, bisection): the realistic and thesis 1
 are linearly stable to 1.375 ms, so they run at 1 ms (margin 1.375); 20 segments are stable to
 0.654 ms and run at 0.5 ms.  Accuracy (``tests/truck/test_truck_timestep.py``): seat a_w in x, y,
 z at the chosen 1 ms within 0.3 % of 0.25 ms on class C and D at 60 and 90 km/h on the welded,
-linear-seat set (z 0.6 % with the seat's friction); today's set x 0.6 %, y 1 %, z 0.5 % (measured
-+0.35 / +0.50 / −0.25 %).
+linear-seat set (z 0.6 % with the seat's friction); the built-in set x 0.3 %, y 0.3 %, z 0.5 % on
+class C at 60 km/h (measured +0.18 / +0.01 / −0.35 %).
 
 The linearisation costs a truck build and an equilibrium solve (~50–150 ms); the result is cached
 per (parameters, discretisation, control period) in the process.

@@ -85,12 +85,21 @@ if _OK:
         _slide(alen, idx[1], idx[3], par[3], qpos)
 
     @njit(cache=True, nogil=True)
-    def fancher_hook(ten_length, leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, fric_act):
+    def fancher_hook(ten_length, qvel, lcoef, h, leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, fric_act):
         """One truck's Fancher leaves after a physics step in one call (the Python engines' hook,
         :meth:`TruckSetup.fancher_step`, and the compiled and fleet kernels'): compression from ``L0``,
-        :func:`~truckride.truck.leaf_friction.fancher_update`, the motors' controls."""
+        :func:`~truckride.truck.leaf_friction.fancher_update`, the motors' controls.
+
+        ``ten_length`` after ``mj_step`` is still the step's starting length (MuJoCo computes it
+        before the position update); the leaves' length in the new state is that plus
+        h Σ_j c_j q̇_j (``lcoef`` the fixed tendons' joint coefficients, ``qvel`` the new velocity:
+        Euler moves q by h q̇ exactly), so the friction acts on the state it was computed from, not
+        one step late (the lag cost the seat's fore-aft a_w 0.14 % at 1 ms)."""
         for i in range(leaf_ids.shape[0]):
-            dn[i] = ten_length[leaf_ids[i]] - L0[i]
+            dl = 0.0
+            for j in range(qvel.shape[0]):
+                dl += lcoef[i, j] * qvel[j]
+            dn[i] = ten_length[leaf_ids[i]] + h * dl - L0[i]
         _fancher(g, dp, dn, fc0, kw, beta, g)
         for i in range(leaf_ids.shape[0]):
             dp[i] = dn[i]
@@ -133,7 +142,7 @@ if _OK:
                        icfg, fcfg, sig, term_kind, term_p0, term_s0, term_ns, term_w, corner_t0, corner_nt, P, S,
                        damper_kind, c_lo, c_hi, c_passive, sens, dbuf, vbuf, head, f_out, f_del, clipped, scratch,
                        lat_idx, lat_par, damp_adr,
-                       fan, leaf_ids, L0, fan_g, fan_d, fc0, kw, beta, fric_act, rec_fric):
+                       fan, leaf_ids, lcoef, hstep, L0, fan_g, fan_d, fc0, kw, beta, fric_act, rec_fric):
         """Periods ``k_from … k_to`` of the trucks ``trucks`` (their flat corners ``fidx``), without the
         GIL: disjoint truck sets run in parallel threads.  ``adr[t]``: addresses of truck t's sensordata,
         ctrl, qvel, qfrc_constraint, warning counters, actuator_force, actuator_length, qpos and
@@ -162,8 +171,9 @@ if _OK:
                 for _ in range(nsub):
                     _mj_step(mptr[t], dptr[t])
                     if fan:
-                        fancher_hook(carray(_f64_ptr(adr[t, 8]), (ntl,)), leaf_ids, L0[t], fan_g[t], fan_d[t],
-                                     fan_dn, fc0[t], kw[t], beta[t], ctrl, fric_act)
+                        fancher_hook(carray(_f64_ptr(adr[t, 8]), (ntl,)), carray(_f64_ptr(adr[t, 2]), (nv,)),
+                                     lcoef, hstep, leaf_ids, L0[t], fan_g[t], fan_d[t], fan_dn, fc0[t], kw[t], beta[t],
+                                     ctrl, fric_act)
                 if fan:
                     for i in range(ncl):
                         rec_fric[t, j, i] = -fan_g[t, i]
@@ -217,7 +227,7 @@ if _OK:
                  rec_sd, rec_qc, rec_damp, rec_fdel, rec_clip, every, trace,
                  icfg, fcfg, sig, term_kind, term_p0, term_s0, term_ns, term_w, corner_t0, corner_nt, P, S,
                  damper_kind, c_lo, c_hi, c_passive, sens, dbuf, vbuf, head, f_out, f_del, clipped, scratch,
-                 fan, ten_len, leaf_ids, L0, fan_g, fan_d, fan_dn, fc0, kw, beta, fric_act, rec_fric,
+                 fan, ten_len, leaf_ids, lcoef, hstep, L0, fan_g, fan_d, fan_dn, fc0, kw, beta, fric_act, rec_fric,
                  afrc, alen, dof_damping, lat_idx, lat_par):
         """Periods ``k_from … k_to`` (buffer rows ``k − k0``); the period that failed the stability
         test, or −1.  ``fan``: Fancher leaves, their friction updated after every step
@@ -237,7 +247,8 @@ if _OK:
             for _ in range(nsub):
                 _mj_step(mptr, dptr)
                 if fan:
-                    fancher_hook(ten_len, leaf_ids, L0, fan_g, fan_d, fan_dn, fc0, kw, beta, ctrl, fric_act)
+                    fancher_hook(ten_len, qvel, lcoef, hstep, leaf_ids, L0, fan_g, fan_d, fan_dn, fc0, kw, beta,
+                                 ctrl, fric_act)
             if fan:
                 for i in range(nc):
                     rec_fric[j, i] = -fan_g[i]
@@ -387,8 +398,9 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
     else:
         fc0 = kw = beta = L0 = np.zeros(nc)
         leaf_ids = fric_act = np.zeros(nc, dtype=np.intp)
-    fan_args = (fan, d.ten_length, leaf_ids, L0, np.zeros(nc), np.zeros(nc), np.zeros(nc), fc0, kw, beta, fric_act,
-                rec_fric, *_lateral_args(setup, d))
+    lcoef, hstep = setup.leaf_lag if fan else (np.zeros((nc, m.nv)), 0.0)
+    fan_args = (fan, d.ten_length, leaf_ids, lcoef, hstep, L0, np.zeros(nc), np.zeros(nc), np.zeros(nc), fc0, kw, beta,
+                fric_act, rec_fric, *_lateral_args(setup, d))
 
     def flush(k0, rows):
         fric = rec_fric[:rows].copy() if fan else friction_from_qfrc(setup, rec_qc[:rows])
@@ -517,12 +529,12 @@ def run_compiled_fleet(setups, plugin, n: int, tables, *, nthread: int = 2):
     if fan:  # each truck's law constants and friction state (compression from its equilibrium)
         fan_c = [f(np.stack([s.fancher[k] for s in setups])) for k in range(3)]
         L0 = f([s.data.ten_length[s.leaf_ids] for s in setups])
-        fan_args = (True, f(s0.leaf_ids, dtype=np.intp), L0, np.zeros((ns, nc)), np.zeros((ns, nc)), *fan_c,
-                    f(s0.fric_act, dtype=np.intp), rec_fric)
+        fan_args = (True, f(s0.leaf_ids, dtype=np.intp), *s0.leaf_lag, L0, np.zeros((ns, nc)), np.zeros((ns, nc)),
+                    *fan_c, f(s0.fric_act, dtype=np.intp), rec_fric)
     else:
         z = np.zeros((ns, 0))
-        fan_args = (False, np.zeros(0, np.intp), z, z.copy(), z.copy(), z.copy(), z.copy(), z.copy(),
-                    np.zeros(0, np.intp), rec_fric)
+        fan_args = (False, np.zeros(0, np.intp), np.zeros((0, m0.nv)), 0.0, z, z.copy(), z.copy(), z.copy(), z.copy(),
+                    z.copy(), np.zeros(0, np.intp), rec_fric)
     # trucks split into nthread groups, each with its own flat corners and delay-line head: the
     # groups share nothing but read-only inputs, so each runs a whole block in its own thread
     groups = [np.array(g, dtype=np.intp) for g in np.array_split(np.arange(ns), max(1, min(int(nthread), ns)))]
