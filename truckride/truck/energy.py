@@ -64,7 +64,7 @@ __all__ = ["EnergyLayout", "EnergyAudit", "energy_of_record", "stored_energy", "
 
 #: [kg] a root x-slide body at least this heavy is the road's travelling frame (v' = 0)
 ROAD_FRAME_MASS = 1.0e6
-#: |balance_error| every engine and tire model closes within (issue 20: 2 %)
+#: |balance_error| every engine and tire model closes within (2 %: a source or sink the model should not have shows up at once)
 TOLERANCE = 0.02
 #: an element's net energy below −ROUND_OFF × (Σ |terms| + road input) is an energy source
 ROUND_OFF = 1e-9
