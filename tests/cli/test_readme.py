@@ -89,14 +89,22 @@ COVERED = {("validate", "--out", "docs/validation"):
            "tests/validate/test_validate_quick.py::test_validate_full_runs_without_crashing"}
 
 
+@pytest.fixture(scope="module")
+def walk_dir(tmp_path_factory):
+    """One folder for the whole walk, as a reader has one checkout: a command may read what an
+    earlier one wrote (``experiment report out/quick`` after ``experiment run … --out out/quick``)."""
+    d = tmp_path_factory.mktemp("readme_walk")
+    (d / "examples").symlink_to(ROOT / "examples")
+    (d / "docs").mkdir()
+    return d
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("argv", COMMANDS, ids=[" ".join(a)[:60] for a in COMMANDS])
-def test_readme_command_runs_as_written(argv, tmp_path):
+def test_readme_command_runs_as_written(argv, walk_dir):
     if tuple(argv) in COVERED:
         pytest.skip(f"run as written by {COVERED[tuple(argv)]}")
-    (tmp_path / "examples").symlink_to(ROOT / "examples")
-    (tmp_path / "docs").mkdir()
-    r = _run(argv, tmp_path)
+    r = _run(argv, walk_dir)
     ok = (0, 1) if argv[0] == "validate" and "--quick" not in argv else (0,)  # full validate: documented failures
     assert r.returncode in ok, r.stderr[-2000:]
 
