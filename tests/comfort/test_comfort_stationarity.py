@@ -182,3 +182,47 @@ def test_bad_input():
         range_ratio_bound(1, 10.0, 0.05)
     with pytest.raises(InputError, match="degrees of freedom"):
         range_ratio_bound(5, 0.0, 0.05)
+
+
+def _bursty(seed, n=300_000, fs=1000.0):
+    """Stationary but impulsive: white noise band-limited to 50 Hz, switched on in random 0.2 s bursts
+    (a quarter of the time) — the statistics of stick–slip knocks, not of a wandering amplitude."""
+    import scipy.signal
+
+    rng = np.random.default_rng(seed)
+    b, a = scipy.signal.butter(4, 50.0, fs=fs)
+    x = scipy.signal.lfilter(b, a, rng.standard_normal(n))
+    on = np.repeat(rng.random(n // 200) < 0.25, 200)[:n]
+    return x * (0.2 + on)
+
+
+def test_impulsive_stationary_records_pass_on_their_excess_factor():
+    """The excess factor g (sub-window mean squares' relative variance over the Gaussian 1/(B_e T_sub))
+    is ~1 for Gaussian noise and well above 1 for bursty noise; judged on ν = 2 B_e T / g the bursty
+    records are stationary, judged as Gaussian (g = 1) most of them are not."""
+    from truckride.comfort.stationarity import WindowStats, assess
+
+    g_gauss = WindowStats(1000.0, 1)
+    g_gauss.update(np.random.default_rng(1).standard_normal(300_000))
+    assert g_gauss.excess_factors()[0] == pytest.approx(1.0, abs=0.15)
+    passed_g = passed_gauss = 0
+    for seed in range(10):
+        w = WindowStats(1000.0, 1)
+        w.update(_bursty(seed))
+        g = w.excess_factors()[0]
+        assert g > 2.0
+        passed_g += w.result(alpha=0.01)[0].stationary
+        passed_gauss += assess(w.mean_squares()[:, 0], w.bandwidths()[0], alpha=0.01).stationary
+    assert passed_g >= 9 and passed_gauss <= 5, (passed_g, passed_gauss)
+
+
+def test_a_wandering_amplitude_is_not_hidden_by_the_excess_factor():
+    """A Gaussian response whose amplitude drifts by 2x over the record (on minutes, not inside a
+    window) keeps g ~ 1 and still fails."""
+    from truckride.comfort.stationarity import WindowStats
+
+    x = np.random.default_rng(3).standard_normal(300_000) * np.linspace(1.0, 2.0, 300_000)
+    w = WindowStats(1000.0, 1)
+    w.update(x)
+    assert w.excess_factors()[0] == pytest.approx(1.0, abs=0.15)
+    assert not w.result(alpha=0.01)[0].stationary

@@ -88,7 +88,7 @@ from truckride.errors import InputError
 
 __all__ = ["WINDOW_S", "MIN_BT", "ALPHA", "StationarityResult", "WindowStats", "window_mean_squares",
            "statistical_bandwidth", "bandwidth_from_periodograms", "range_ratio_bound", "range_ratio_cdf",
-           "trend_pvalue", "assess", "stationarity"]
+           "trend_pvalue", "assess", "stationarity", "excess_factor", "SUBWINDOWS"]
 
 WINDOW_S = 10.0  #: [s] default window length T
 MIN_BT = 5.0  #: smallest B_e T accepted: adjacent windows correlated by ρ₁ ≈ 1/(4 B_e T) ≤ 0.05
@@ -159,6 +159,10 @@ class StationarityResult:
                 "ratio": self.ratio, "bound": self.bound, "bandwidth_hz": self.bandwidth_hz, "dof": self.dof,
                 "trend_p": self.trend_p, "trend_tau": self.trend_tau, "alpha": self.alpha,
                 "stationary": self.stationary, "reason": self.reason}
+
+
+#: sub-windows per window for :func:`excess_factor` (1 s in a 10 s window)
+SUBWINDOWS = 10
 
 
 def _window_samples(fs: float, window_s: float) -> int:
@@ -368,8 +372,29 @@ def trend_pvalue(values) -> tuple[float, float]:
     return float(res.statistic), float(res.pvalue)
 
 
+def excess_factor(rel_var, bandwidth_hz: float, sub_s: float) -> float:
+    """How much more a record's short-time mean square varies than a Gaussian response's: g [-].
+
+    ``rel_var`` holds, per window, the relative variance of the mean squares of its
+    :data:`SUBWINDOWS` sub-windows of ``sub_s`` seconds; a Gaussian response of statistical
+    bandwidth B_e has 1/(B_e T_sub) there (Bendat & Piersol [1]_ §8.2, the estimate of the last
+    equation of the module notes at T_sub).  Their ratio, averaged over the windows, is g ≥ 1
+    (a Gaussian record gives 1 within its scatter, clipped to 1).  Why inside the windows: a slowly
+    wandering amplitude (the defect the check is for) moves the windows' mean squares, not the
+    spread of the sub-windows within one, so g does not hide it; an impulsive but stationary
+    response (a leaf's stick–slip, lift-off knocks: within-window kurtosis ~6 on the thesis truck's
+    frame roll readings on class D) spreads both, and its windows are then judged on ν = 2 B_e T / g
+    degrees of freedom instead of being called non-stationary.
+    """
+    r = np.asarray(rel_var, dtype=float)
+    r = r[np.isfinite(r)]
+    if r.size == 0 or not (bandwidth_hz > 0.0 and math.isfinite(bandwidth_hz)):
+        return 1.0
+    return max(1.0, float(np.mean(r)) * bandwidth_hz * float(sub_s))
+
+
 def assess(mean_squares, bandwidth_hz: float, window_s: float = WINDOW_S, *, alpha: float = ALPHA,
-           min_bt: float = MIN_BT, unit: str = "m/s^2") -> StationarityResult:
+           min_bt: float = MIN_BT, unit: str = "m/s^2", excess: float = 1.0) -> StationarityResult:
     """Verdict on N window mean squares of a response with statistical bandwidth B_e.
 
     Not stationary when (module notes): B_e T < ``min_bt`` (correlation time beyond the window);
@@ -388,6 +413,9 @@ def assess(mean_squares, bandwidth_hz: float, window_s: float = WINDOW_S, *, alp
         False-alarm probability in (0, 1).
     min_bt : float
         Smallest B_e T accepted [-].
+    excess : float
+        g of :func:`excess_factor` (≥ 1; 1: a Gaussian response): the window mean squares are judged
+        on ν = 2 B_e T / g degrees of freedom.
     unit : str
         Unit of the r.m.s. in ``reason``.
 
@@ -420,7 +448,10 @@ def assess(mean_squares, bandwidth_hz: float, window_s: float = WINDOW_S, *, alp
         return out(1.0, math.inf, math.nan, 0.0, 1.0, True, "zero signal: nothing to judge")
     ratio = hi / lo if lo > 0.0 else math.inf
     bt = bandwidth_hz * T
-    dof = 2.0 * bt
+    # a non-Gaussian (impulsive) response's mean square varies more than a Gaussian one's of the same
+    # bandwidth: g = excess_factor > 1 divides the degrees of freedom (the χ² of the same variance)
+    g = float(excess) if math.isfinite(excess) and excess > 1.0 else 1.0
+    dof = 2.0 * bt / g
     tau, p = trend_pvalue(rms)
     if bt < min_bt:
         return out(ratio, math.inf, dof, tau, p, False,
@@ -506,6 +537,8 @@ class WindowStats:
         self._skip = int(skip)
         self._buf = np.empty((0, self.k))
         self._ms: list[np.ndarray] = []
+        self._rel: list[np.ndarray] = []
+        self.m_sub = self.m // SUBWINDOWS
         self._psd = np.zeros((self.k, self.m // 2 + 1))
 
     def update(self, block) -> None:
@@ -523,6 +556,14 @@ class WindowStats:
         if n:
             w = x[: n * self.m].reshape(n, self.m, self.k).transpose(2, 0, 1)  # (k, n, m)
             self._ms.append(np.einsum("kij,kij->ik", w, w) / self.m)
+            # sub-window mean squares inside each window: their relative variance measures how
+            # impulsive the record is on the short scale (see excess_factor)
+            ms_ = self.m_sub
+            sub = (w[:, :, : SUBWINDOWS * ms_].reshape(self.k, n, SUBWINDOWS, ms_) ** 2).mean(axis=3)  # (k, n, S)
+            mean = sub.mean(axis=2)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                rel = sub.var(axis=2, ddof=1) / mean**2
+            self._rel.append(np.where(mean > 0, rel, np.nan).T)
             for c in range(self.k):
                 for P in _periodograms(w[c]):  # one window at a time: the same sums whatever the blocks
                     self._psd[c] += P
@@ -554,5 +595,16 @@ class WindowStats:
         n = self.n_windows
         if n < 3:
             raise InputError(f"stationarity needs at least 3 windows of {self.window_s:g} s, got {n}")
-        ms, be = self.mean_squares(), self.bandwidths()
-        return [assess(ms[:, c], be[c], self.window_s, alpha=alpha, min_bt=min_bt, unit=unit) for c in range(self.k)]
+        ms, be, g = self.mean_squares(), self.bandwidths(), self.excess_factors()
+        return [assess(ms[:, c], be[c], self.window_s, alpha=alpha, min_bt=min_bt, unit=unit, excess=g[c])
+                for c in range(self.k)]
+
+    def excess_factors(self) -> np.ndarray:
+        """g per channel [-]: the variance of the mean square over a sub-window (T / :data:`SUBWINDOWS`)
+        observed inside the windows, over what a Gaussian response of bandwidth B_e gives there,
+        1/(B_e T_sub) relative; at least 1 (:func:`excess_factor`)."""
+        be = self.bandwidths()
+        if not self._rel:
+            return np.ones(self.k)
+        rel = np.concatenate(self._rel)  # (N, k)
+        return np.array([excess_factor(rel[:, c], be[c], self.m_sub / self.fs) for c in range(self.k)])
