@@ -148,3 +148,17 @@ def test_tire_fx_must_be_a_bool():
 
     with pytest.raises(InputError, match="tire_fx"):
         BuildOptions(tire_fx="yes")
+
+
+@pytest.mark.parametrize("kw, msg", [
+    (dict(longitudinal_slip_stiffness=1e5), r"longitudinal_slip_stiffness = 100000 N needs a longitudinal_stiffness"),
+    (dict(longitudinal_damping=3.0), r"longitudinal_damping = 3 N s/m needs a longitudinal_stiffness"),
+    (dict(longitudinal_stiffness=-1.0), r"longitudinal_stiffness"),
+    (dict(longitudinal_stiffness=8e5, longitudinal_slip_stiffness=0.0), r"longitudinal_slip_stiffness"),
+])
+def test_bad_longitudinal_tire_parameters_are_refused(kw, msg):
+    from truckride.errors import InputError
+    from truckride.params.vehicle import TireParams
+
+    with pytest.raises(InputError, match=msg):
+        TireParams(stiffness=1e6, **kw)

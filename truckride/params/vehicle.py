@@ -590,29 +590,26 @@ class TireParams:
         if self.count_per_side == 1 and self.dual_spacing > 0:
             raise InputError(f"dual_spacing is for twin tires (count_per_side = 2), got {self.dual_spacing:g} m "
                              "with a single tire")
-        if self.lateral_stiffness is not None:
-            _pos(self, "lateral_stiffness", unit="N/m")
-        _nonneg(self, "lateral_damping", unit="N s/m")
-        if self.lateral_damping > 0 and self.lateral_stiffness is None:
-            raise InputError(f"lateral_damping = {self.lateral_damping:g} N s/m needs a lateral_stiffness "
-                             "(a tire with lateral freedom); allowed: 0 without it")
-        if self.cornering_stiffness is not None:
-            if self.lateral_stiffness is None:
-                raise InputError(f"cornering_stiffness = {self.cornering_stiffness:g} N/rad needs a lateral_stiffness "
-                                 "(a tire with lateral freedom)")
-            _pos(self, "cornering_stiffness", unit="N/rad")
+        self._check_carcass("lateral_stiffness", "lateral_damping", "cornering_stiffness", "N/rad",
+                            "a tire with lateral freedom")
         object.__setattr__(self, "friction", in_range("friction", self.friction, 0.0, 2.0, "", closed=False))
-        if self.longitudinal_stiffness is not None:
-            _pos(self, "longitudinal_stiffness", unit="N/m")
-        _nonneg(self, "longitudinal_damping", unit="N s/m")
-        if self.longitudinal_damping > 0 and self.longitudinal_stiffness is None:
-            raise InputError(f"longitudinal_damping = {self.longitudinal_damping:g} N s/m needs a "
-                             "longitudinal_stiffness; allowed: 0 without it")
-        if self.longitudinal_slip_stiffness is not None:
-            if self.longitudinal_stiffness is None:
-                raise InputError(f"longitudinal_slip_stiffness = {self.longitudinal_slip_stiffness:g} N needs a "
-                                 "longitudinal_stiffness (the carcass spring in series with the slip)")
-            _pos(self, "longitudinal_slip_stiffness", unit="N")
+        self._check_carcass("longitudinal_stiffness", "longitudinal_damping", "longitudinal_slip_stiffness", "N",
+                            "the carcass spring in series with the slip")
+
+    def _check_carcass(self, stiffness: str, damping: str, slip: str, slip_unit: str, what: str) -> None:
+        """A carcass direction's rate (> 0 or None), damping (>= 0, only with a rate) and slip
+        stiffness (> 0, only with a rate): the lateral and the longitudinal tire alike."""
+        k = getattr(self, stiffness)
+        if k is not None:
+            _pos(self, stiffness, unit="N/m")
+        _nonneg(self, damping, unit="N s/m")
+        if getattr(self, damping) > 0 and k is None:
+            raise InputError(f"{damping} = {getattr(self, damping):g} N s/m needs a {stiffness} ({what}); "
+                             "allowed: 0 without it")
+        if getattr(self, slip) is not None:
+            if k is None:
+                raise InputError(f"{slip} = {getattr(self, slip):g} {slip_unit} needs a {stiffness} ({what})")
+            _pos(self, slip, unit=slip_unit)
 
     @property
     def longitudinal_relaxation_length(self) -> float | None:
