@@ -183,7 +183,7 @@ def test_failed_training_leaves_no_folder(tmp_path, monkeypatch):
 
 def test_training_fleet_equals_the_loop_on_the_default_truck():
     """The default truck (Fancher leaves) trains on VectorRide: its passive trucks equal the Python
-    loop bit for bit; a policy truck differs by the first period only (the env acts on the t = 0
+    loop to round-off (1e-12); a policy truck differs by the first period only (the env acts on the t = 0
     observation, the plugin after the first step): measured 4.4e-4 relative on this road."""
     from truckride.comfort import weight
     from truckride.env.learn import TRAIN_DEFAULTS, _av_fleet
@@ -202,7 +202,10 @@ def test_training_fleet_equals_the_loop_on_the_default_truck():
 
     th = 0.3 * np.random.default_rng(3).standard_normal((2, len(FEATURES)))
     a, a0 = _av_fleet(p, [("C", 3)], v, {**TRAIN_DEFAULTS, "duration": 1.0, "run_in": 0.0}, [th], 1)
-    assert a0[0] == av(sim.run(leaf_forces=False, engine="python-loop"))
+    # equal to round-off: 1 ulp of a_v measured since the Fancher hook also reads the new qvel (the
+    # batch's bound rows and mjData's arrays reach the same numba hook; the first differing digit
+    # is the 16th), before that bit for bit
+    assert a0[0] == pytest.approx(av(sim.run(leaf_forces=False, engine="python-loop")), rel=1e-12, abs=0.0)
     pol = LinearPolicy(th, ["front", "rear"])
     assert a[0, 0] == pytest.approx(av(sim.run(plugin=PolicyPlugin(pol, p), leaf_forces=False, engine="python-loop")), rel=2e-3)
 
