@@ -333,8 +333,9 @@ def test_class_h_beyond_the_lateral_range_falls_back_with_a_warning():
     sim, _road, sig, _fb = run_drive(REAL, road="H", speed_kmh=100, duration=10.0, seed=1)
     assert not sim.params.lateral and sim.params.name == "realistic-vertical"
     assert "left its range" in sig.meta["lateral_fallback"] and "\n" not in sig.meta["lateral_fallback"]
-    # and so do the longitudinal tire forces (effective slopes near 1): dropped next, said next
-    assert not sim.options.tire_fx and "left their range" in sig.meta["tire_fx_fallback"]
+    # the longitudinal tire forces stay: with the slope force through the hubs and the driven axle's
+    # slip damping its wind-up no longer runs away (they were dropped here while they wound it up)
+    assert sim.options.tire_fx and "tire_fx_fallback" not in sig.meta
     # class C keeps the lateral truck
     sim, _road, sig, _fb = run_drive(REAL, road="C", speed_kmh=60, duration=1.0, seed=1)
     assert sim.params.lateral and "lateral_fallback" not in sig.meta
