@@ -210,12 +210,6 @@ def _daily_exposure(args, events) -> dict:
     return {"exposure_time": (args.exposure_hours if args.exposure_hours is not None else EXPOSURE_HOURS) * 3600.0}
 
 
-def _front_axle_stations(params, speed: float, duration: float) -> tuple[float, float]:
-    from truckride.truck.drive import front_axle_stations
-
-    return front_axle_stations(params, speed, duration)
-
-
 def _streamed(args) -> bool:
     return bool(getattr(args, "stream", False)) or args.duration > STREAM_ABOVE
 
@@ -253,7 +247,7 @@ def run(args) -> dict:
     from truckride.comfort.iso2631 import comfort_categories
     from truckride.errors import InputError
     from truckride.terrain import normalize_class
-    from truckride.truck.drive import run_drive
+    from truckride.truck.drive import front_axle_stations, run_drive
 
     params = vehicle_params(args.params)
     plugin, used = _make_plugin(args, params)
@@ -261,7 +255,7 @@ def run(args) -> dict:
     if events:  # an obstacle behind the start or past the end would silently never be hit
         from truckride.terrain import check_reachable
 
-        check_reachable(events, *_front_axle_stations(params, args.speed, args.duration))
+        check_reachable(events, *front_axle_stations(params, args.speed, args.duration))
     # the library call a script uses (README): the same road, the same simulation
     drive_kw = {"road": road_class, "speed_kmh": args.speed * 3.6, "duration": args.duration, "seed": args.seed,
                 "segments": args.segments, "timestep": args.timestep, "events": events, "tire": args.tire,
