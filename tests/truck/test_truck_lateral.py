@@ -264,7 +264,7 @@ def test_wheel_in_the_air_carries_no_lateral_force():
     capped at LOAD_RATIO_MAX — and a deflection beyond μ F_z0 / k_y slides the patch (the friction
     limit |F_y| ≤ μ F_z)."""
     from truckride.truck.subsystems.tires import LOAD_RATIO_MAX
-    from truckride.truck.tires import lateral_update, slide_patches
+    from truckride.truck.kernels import lateral_update, slide_patches
 
     fz0 = np.array([3e4, 3e4, 5e4, 5e4])
     fz = np.array([0.0, 1.5e4, 5e4, 4e5])

@@ -19,7 +19,8 @@ from truckride.params import SuspensionParams, load_params
 from truckride.terrain import generate_road, to_heightfield
 from truckride.truck.engines.compiled import run_compiled
 from truckride.truck.engines.loop import run_loop
-from truckride.truck.leaf_friction import band, fancher_update, steady_loop
+from truckride.truck.kernels import fancher_update
+from truckride.truck.leaf_friction import band, steady_loop
 from truckride.truck.setup import TruckSetup
 from truckride.truck.simulate import TruckSimulation
 

@@ -26,7 +26,7 @@ Terms (sign: into the truck positive; all [J])::
 
 Every damping, spring and actuator the model declares enters by kind, not by name: a joint's
 damping (the model as built, :attr:`EnergyLayout.dof_damping`; the load-scaled patches' from their
-law, :func:`truckride.truck.tires.lateral_update`, as the hook computes it), a damped tendon, an
+law, :func:`truckride.truck.kernels.lateral_update`, as the hook computes it), a damped tendon, an
 affine actuator with a position term (a spring, stored energy about its set point ℓ* = A/K), any
 other actuator (its measured power).  Only the tires (road input) and the longitudinal motors
 (road forces) are named.  What the model does not declare — a force written into the data, a
@@ -253,7 +253,7 @@ def _element(name: str) -> str:
 
 def _spring_law(lay, fz_prev):
     """(1 − u, slip damping) of the load-scaled springs per row from the previous row's vertical
-    tire forces (:func:`truckride.truck.tires.lateral_update`, as the hook computes them)."""
+    tire forces (:func:`truckride.truck.kernels.lateral_update`, as the hook computes them)."""
     from truckride.truck.subsystems.tires import LOAD_RATIO_MAX
 
     fz0, c0, cmin = lay.spring_par

@@ -26,7 +26,7 @@ which ``tests/truck/test_truck_leaf_friction.py`` checks the law against:
 The force acts on the leaf tendon through a motor ``leaf_<corner>_fric`` (no constraint row:
 the truck then has no friction-loss rows of its leaves), updated after every physics step by the
 compiled engine (:mod:`truckride.truck.engines.compiled`) and by the Python loop, from this one
-function (:func:`fancher_update`, numba-compiled for the kernel).  ``β`` is a length; Fancher's
+function (:func:`truckride.truck.kernels.fancher_update`, one definition for every engine).  ``β`` is a length; Fancher's
 fits are of the order of millimetres for truck leaf packs — the realistic set's value is an
 ESTIMATE: no published β or measured loop could be read in the stored sources (searched: SAE
 800905; the UMTRI factbook UMTRI-86-12, whose stored copies are readable only from their opening
@@ -47,26 +47,7 @@ import numpy as np
 
 from truckride._jit import jitted
 
-__all__ = ["fancher_update", "fancher_series", "steady_loop", "band"]
-
-
-def fancher_update(g, d_prev, d, fc0, kw, beta, out):
-    """One step of eq. (1) for every corner: friction parts ``g`` [N] at compressions ``d_prev`` →
-    ``out`` at ``d`` [m] (``out`` may be ``g``).  ``fc0`` [N], ``kw`` = k/W [1/m] and ``beta`` [m]
-    per corner (eq. 2).  Plain loops and ``math``: the same function runs in Python and, compiled by
-    numba, in the compiled engine's kernel."""
-    for i in range(g.shape[0]):
-        step = d[i] - d_prev[i]
-        fc_new = fc0[i] * (1.0 + kw[i] * d[i])
-        fc_old = fc0[i] * (1.0 + kw[i] * d_prev[i])
-        fc_new = fc_new if fc_new > 0.0 else 0.0
-        fc_old = fc_old if fc_old > 0.0 else 0.0
-        if step > 0.0:
-            out[i] = fc_new + (g[i] - fc_old) * math.exp(-step / beta[i])
-        elif step < 0.0:
-            out[i] = -fc_new + (g[i] + fc_old) * math.exp(step / beta[i])
-        else:
-            out[i] = g[i]
+__all__ = ["fancher_series", "steady_loop", "band"]
 
 
 def _series(d, fc, beta, g0, out):
@@ -86,7 +67,7 @@ def fancher_series(delta, fc: float, beta: float, g0: float = 0.0) -> np.ndarray
     """Friction part g [N] of eq. (1) along a whole compression history ``delta`` [m] with a
     constant band ``fc`` [N] (no load term: ``kw = 0``), from ``g0`` at ``delta[0]``.
 
-    The same exact monotone-step update as :func:`fancher_update`, run over time in one
+    The same exact monotone-step update as :func:`truckride.truck.kernels.fancher_update`, run over time in one
     numba-compiled loop (compiled on first use; plain Python where numba is missing).  Used by
     the modal model's statistical linearisation (:func:`truckride.modal.spectral.fancher_linearization`)
     to evaluate the law's moments on long Gaussian samples.

@@ -28,19 +28,6 @@ TIRE_MODELS = ("point", "patch", "cam", "radial")
 VELOCITY_LIMIT = 50.0  #: [m/s, rad/s] any dof but truck_x beyond this is a blow-up
 
 
-_HOOKS: list = []
-
-
-def _hooks():
-    """(lateral_hook, fancher_hook): the compiled engine's numba hooks where it runs (one call a
-    period or step), else (None, None): the plain functions."""
-    if not _HOOKS:
-        from truckride.truck.engines import compiled
-
-        _HOOKS.append((compiled.lateral_hook, compiled.fancher_hook) if compiled.available() else (None, None))
-    return _HOOKS[0]
-
-
 def place_road(params, speed: float, duration: float, hf_x0: float, hf_x1: float, *, margin: float = 1.0) -> float:
     """World x of the frame front at t = 0 so that every hub stays on the field for the run.
 
@@ -122,6 +109,7 @@ class TruckSetup:
         from truckride.truck.builder import build_truck_spec, corner_names
         from truckride.truck.options import BuildOptions, tire_fx_on
         from truckride.truck.road import HFieldSampler
+        from truckride.truck.road_models import road_model
         from truckride.truck.timestep import check_timestep, choose_timestep
         from truckride.truck.tires import RoadFollower
 
@@ -179,6 +167,13 @@ class TruckSetup:
         #: per corner, the tandem cam its tire rolls on (``cam`` model; None otherwise)
         self.cams = ([tire_of[c.rsplit("_", 1)[0]].tandem_cam(float(ts.tire_free_radius[c])) for c in self.corners]
                      if self.tire_model == "cam" else None)
+        loaded = {a.name: a.tire.radius for a in params.axles}
+        r_loaded = np.array([loaded[c.rsplit("_", 1)[0]] for c in self.corners])
+        #: what road the tires follow (truckride.truck.road_models): the tire model's, on the field
+        #: repeated with its length where periodic, a twin pair on the mean of its two tracks
+        self.road = road_model(self.tire_model, self.sampler, patch=self.tire_patch, cams=self.cams,
+                               r_free=self.tires.r0, deflection=self.tires.r0 - r_loaded,
+                               period=(x0, self.road_period) if self.periodic else None, twin_half=self.twin_half)
         self._hub_build_x = None
         self._static_road = (None,)  # the static solve's last road reading: (stations key, (z, slope))
         if params.lateral:
@@ -267,7 +262,7 @@ class TruckSetup:
         self.sched_act = np.concatenate([self.tires.act, self.fx_act]).astype(np.intp)
         self._fz0 = np.zeros(len(self.corners))
         # lateral tire springs (TireParams.lateral_stiffness): scaled by the vertical load every
-        # period (truckride.truck.tires.lateral_update); empty without lateral freedom
+        # period (truckride.truck.kernels.lateral_update); empty without lateral freedom
         fy = [aid(f"tire_{c}_fy") for c in self.corners]
         self.fy_act = np.array([a for a in fy if a >= 0], dtype=np.intp)
         # the load-scaled tire springs, one row each: the lateral springs (corner order), then the
@@ -290,6 +285,7 @@ class TruckSetup:
         self.spring_dmax = np.zeros(len(rows))  # μ F_z0 / k, set with F_z0 by reset()
         self.slip_act = self.spring_act[self.fy_act.size:].copy()  # the longitudinal slip springs
         self._lat_pack = None  # the tire hook's packed arrays (lateral_step), rebuilt after each reset
+        self._spring_hook = self._fancher_hook = None  # truckride.truck.kernels, compiled on first use
         # Fancher leaf friction (SuspensionParams.friction_model): motors leaf_<c>_fric and the law's
         # per-corner constants F_c0 [N], k/W [1/m], β [m] (truckride.truck.leaf_friction, eq. 2)
         fr = [aid(f"leaf_{c}_fric") for c in self.corners]
@@ -349,26 +345,21 @@ class TruckSetup:
 
     def lateral_step(self, actuator_force, actuator_length, ctrl, qpos, dof_damping) -> None:
         """:meth:`update_lateral` on one truck's arrays (a batch's bound rows, its model's dof_damping);
-        the functions of :mod:`truckride.truck.tires`, numba-compiled where numba is (the Python loop
-        calls this every period: 4 µs with its arrays packed into two, 13 µs with fifteen arguments)."""
-        hook = _hooks()[0]
-        idx, par = self.lateral_pack()
-        if hook is not None:
-            hook(actuator_force, ctrl, dof_damping, actuator_length, qpos, idx, par)
-            return
-        from truckride.truck.tires import lateral_update, slide_patches
+        :func:`truckride.truck.kernels.load_scaled_springs`, numba-compiled where numba is (the Python
+        loop calls this every period: its arrays packed into two keep numba's dispatch short)."""
+        hook = self._spring_hook
+        if hook is None:  # numba-compiled on first use (truckride.truck.kernels)
+            from truckride.truck.kernels import compiled, load_scaled_springs
 
-        lateral_update(actuator_force[idx[0]], par[0], par[1], par[2], par[4], par[5])
-        ctrl[idx[1]] = par[4]
-        rolling = idx[2] >= 0
-        dof_damping[idx[2][rolling]] = par[5][rolling]
-        slide_patches(actuator_length, idx[1], idx[3], par[3], qpos)
+            hook = self._spring_hook = compiled(load_scaled_springs)
+        idx, par = self.lateral_pack()
+        hook(actuator_force, ctrl, dof_damping, actuator_length, qpos, idx, par)
 
     def lateral_pack(self):
         """The load-scaled tire springs' constants in two arrays, packed once per reset (F_z0 and
         μ F_z0/k come with it): ``idx`` (4, n) vertical tire actuators, spring actuators, patch dofs,
         patch qpos addresses; ``par`` (6, n) F_z0, slip damping, its floor, deflection limit and two
-        scratch rows (:func:`truckride.truck.engines.compiled.lateral_hook`; n = 0 without such
+        scratch rows (:func:`truckride.truck.kernels.load_scaled_springs`; n = 0 without such
         springs).  Rows: the lateral springs, then the longitudinal slip springs."""
         if self._lat_pack is None:
             n = self.spring_act.size
@@ -404,21 +395,17 @@ class TruckSetup:
     def fancher_step(self, ten_length, ctrl, qvel) -> None:
         """After one physics step: the Fancher leaves' friction from the leaf lengths of the new state
         (``ten_length`` + h Σ c_j q̇_j, :attr:`leaf_lag`) into the motors' ``ctrl``
-        (:func:`truckride.truck.leaf_friction.fancher_update`, eq. 1; the engines' own loops do the
-        same), on one truck's arrays (its mjData's or a batch's bound rows)."""
+        (:func:`truckride.truck.kernels.fancher_leaves`, the function every engine applies), on one
+        truck's arrays (its mjData's or a batch's bound rows)."""
         g, dp, L0, dn = self._fan_state
         fc0, kw, beta = self.fancher
         lcoef, h = self.leaf_lag
-        hook = _hooks()[1]
-        if hook is not None:
-            hook(ten_length, qvel, lcoef, h, self.leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, self.fric_act)
-            return
-        from truckride.truck.leaf_friction import fancher_update
+        hook = self._fancher_hook
+        if hook is None:  # numba-compiled on first use (truckride.truck.kernels)
+            from truckride.truck.kernels import compiled, fancher_leaves
 
-        np.subtract(ten_length[self.leaf_ids] + h * (lcoef @ qvel), L0, out=dn)
-        fancher_update(g, dp, dn, fc0, kw, beta, g)
-        dp[:] = dn
-        ctrl[self.fric_act] = -g
+            hook = self._fancher_hook = compiled(fancher_leaves)
+        hook(ten_length, qvel, lcoef, h, self.leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, self.fric_act)
 
     def sensor_adr(self, name: str) -> int:
         """Address of sensor ``name`` in ``sensordata``."""
@@ -546,27 +533,11 @@ class TruckSetup:
                 self._hub0[:, 1] = tire.lane_y
                 self._hub0[:, 0] = self._hub_build_x
         hub0 = self._hub0
-        tk = np.arange(k0, k1)[:, None] * self.control_period
-        hub_x = hub0[None, :, 0] + self.speed * tk
+        hub_x = hub0[None, :, 0] + self.speed * (np.arange(k0, k1)[:, None] * self.control_period)
         self.hub_y = hub0[:, 1].copy()  # lateral hub positions used [m] (at static equilibrium)
-        hub_y = np.broadcast_to(self.hub_y[None, :], hub_x.shape)
         if tire.sampler is None:
             return hub_x, np.zeros_like(hub_x), np.zeros_like(hub_x)
-        if self.tire_model == "radial":  # (never periodic)
-            # the effective road at the instants k0 − 1 … k1 and its slope as the central difference
-            # of neighbouring instants, 2 V T_c apart (33 mm at 60 km/h, inside the envelope's own
-            # smoothing over the contact length): a third of the ray evaluations of a stencil
-            te = np.arange(k0 - 1, k1 + 1)[:, None] * self.control_period
-            xe = hub0[None, :, 0] + self.speed * te
-            ze = self.road_at(xe, np.broadcast_to(self.hub_y[None, :], xe.shape), slope=False)[0]
-            return hub_x, ze[1:-1], (ze[2:] - ze[:-2]) / (2 * self.speed * self.control_period)
-        if self.tire_model == "cam":  # (the cams read the periodic road themselves)
-            z, sx = self.road_at(hub_x, hub_y)
-            return hub_x, z, sx
-        xr = hub_x
-        if self.periodic:
-            xr = self.road_x0 + np.mod(hub_x - self.road_x0, self.road_period)
-        z, sx = self.road_at(xr, hub_y)
+        z, sx = self.road.block(hub0[:, 0], self.hub_y, self.speed, self.control_period, k0, k1)
         return hub_x, z, sx
 
     def tire_controls(self, z, slope) -> np.ndarray:
@@ -581,116 +552,9 @@ class TruckSetup:
 
     def road_at(self, x, y, *, slope: bool = True):
         """Road height [m] and slope [-] the tires follow at the hubs' world points (last axis: the
-        corners): MuJoCo's surface, its mean over the contact patch (``tire_patch``) or the
-        radial-spring tire's effective road; a twin pair (:attr:`twin_half` > 0) follows the mean
-        of its two tires' tracks.  ``slope=False``: the radial tire's heights only (slope None).
-        """
-        twins = self.twin_half > 0
-        if not twins.any():
-            return self._road_track(x, y, None, slope)
-        x = np.asarray(x, dtype=float)
-        y = np.asarray(y, dtype=float)
-        shape = np.broadcast_shapes(x.shape, y.shape)
-        x, y = np.broadcast_to(x, shape), np.broadcast_to(y, shape)
-        z, sx = np.empty(shape), np.empty(shape)
-        single = np.nonzero(~twins)[0]
-        if single.size:
-            z[..., single], sx[..., single] = self._road_track(x[..., single], y[..., single], single, slope)
-        pair = np.nonzero(twins)[0]
-        o = self.twin_half[pair]
-        zi, si = self._road_track(x[..., pair], y[..., pair] - o, pair, slope)
-        zo, so = self._road_track(x[..., pair], y[..., pair] + o, pair, slope)
-        z[..., pair] = 0.5 * (zi + zo)
-        if si is None:
-            return z, None
-        sx[..., pair] = 0.5 * (si + so)
-        return z, sx
-
-    def _road_track(self, x, y, cols, slope=True):
-        """:meth:`road_at` on one track per point; ``cols``: the corners of the last axis (None: all)."""
-        smp = self.tires.sampler
-        if self.tire_model == "radial":
-            return self._radial_road(x, y, cols, slope)
-        if self.tire_model == "cam":
-            return self._cam_road(x, y, cols)
-        if self.tire_patch <= 0.0:
-            z, sx, _ = smp.height_slope(x, y)
-            return z, sx
-        # enveloping: trapezoidal mean over the patch at ≤ a quarter cell spacing (the surface is
-        # piecewise linear between nodes: the mean is exact to O((dx/4)²) of its kinks)
-        half = 0.5 * self.tire_patch
-        npts = 2 * int(np.ceil(half / (0.25 * smp.dx))) + 1
-        offs = np.linspace(-half, half, npts)
-        w = np.full(npts, 1.0)
-        w[[0, -1]] = 0.5
-        w /= w.sum()
-        z = np.zeros(np.shape(x))
-        for o, wk in zip(offs, w, strict=True):
-            z += wk * smp.height(x + o, y)
-        sx = (smp.height(x + half, y) - smp.height(x - half, y)) / self.tire_patch
-        return z, sx
-
-    def _cam_road(self, x, y, cols=None):
-        """Effective road of each corner's tandem cam (eq. 3 of :mod:`truckride.terrain.envelope`):
-        height and slope at the hub stations ``x`` on the tracks ``y`` (one per corner of the last
-        axis; a track's y is its first station's); ``cols``: those corners (None: all).  On a
-        periodic road the cams read z((x − x0) mod P)."""
-        from truckride.terrain.envelope import tandem_cam_track
-
-        x = np.asarray(x, dtype=float)
-        y = np.asarray(y, dtype=float)
-        shape = np.broadcast_shapes(x.shape, y.shape)
-        x, y = np.broadcast_to(x, shape), np.broadcast_to(y, shape)
-        cols = range(shape[-1]) if cols is None else cols
-        z, sx = np.empty(shape), np.empty(shape)
-        for j, c in enumerate(cols):
-            reach = self.cams[c].reach + 0.1
-            xj = x[..., j]
-            xk, zk = self._track_kinks(float(y.reshape(-1, shape[-1])[0, j]), float(xj.min()) - reach,
-                                       float(xj.max()) + reach)
-            z[..., j], sx[..., j] = tandem_cam_track(xk, zk, xj, self.cams[c])
-        return z, sx
-
-    def _track_kinks(self, y: float, lo: float, hi: float):
-        """MuJoCo's surface along the track y from ``lo`` to ``hi`` [m] as its kinks
-        (:meth:`~truckride.truck.road.HFieldSampler.track`); on a periodic road the period's kinks
-        repeated over the range."""
-        smp = self.tires.sampler
-        if self.road_period is None:
-            return smp.track(y, lo, hi)
-        x0, P = self.road_x0, self.road_period
-        xk, zk = smp.track(y, x0, x0 + P)
-        m0, m1 = int(np.floor((lo - x0) / P)), int(np.floor((hi - x0) / P))
-        xs = [xk[:-1] + m * P for m in range(m0, m1 + 1)] + [xk[-1:] + m1 * P]
-        zs = [zk[:-1]] * (m1 - m0 + 1) + [zk[-1:]]
-        return np.concatenate(xs), np.concatenate(zs)
-
-    def _radial_road(self, x, y, cols=None, slope=True):
-        """Effective road of the radial-spring tire and its slope (central difference over ±2.5 mm;
-        ``slope=False``: the heights only, slope None); ``cols``: the corners of the last axis
-        (None: all)."""
-        from truckride.terrain.envelope import radial_spring_height
-
-        t = self.tires
-        if not hasattr(self, "_radial_geom"):
-            loaded = {a.name: a.tire.radius for a in self.params.axles}
-            r_loaded = np.array([loaded[c.rsplit("_", 1)[0]] for c in self.corners])
-            self._radial_geom = (t.r0, t.r0 - r_loaded)  # free radius, static deflection per corner
-        R, d0 = self._radial_geom
-        if cols is not None:
-            R, d0 = R[cols], d0[cols]
-        x = np.asarray(x, dtype=float)
-        y = np.asarray(y, dtype=float)
-        shape = np.broadcast_shapes(x.shape, y.shape)
-        x, y = np.broadcast_to(x, shape), np.broadcast_to(y, shape)
-        Rb, db = np.broadcast_to(R, shape), np.broadcast_to(d0, shape)
-        if not slope:
-            return radial_spring_height(self.tires.sampler.height, x, y, r_free=Rb, deflection=db), None
-        e = 2.5e-3
-        xs = np.stack([x - e, x, x + e])
-        z3 = radial_spring_height(self.tires.sampler.height, xs, np.broadcast_to(y, xs.shape),
-                                  r_free=np.broadcast_to(Rb, xs.shape), deflection=np.broadcast_to(db, xs.shape))
-        return z3[1], (z3[2] - z3[0]) / (2 * e)
+        corners): :attr:`road`'s (:class:`truckride.truck.road_models.TwinTracks`).  ``slope=False``:
+        the radial tire's heights only (slope None)."""
+        return self.road.at(x, y, slope=slope)
 
     def _patch_update(self, d) -> None:
         """Tire controls from the patch-averaged road under the hubs now (equilibrium solve)."""

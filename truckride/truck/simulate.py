@@ -33,7 +33,7 @@ from truckride.truck.setup import VELOCITY_LIMIT, TruckSetup, place_road
 __all__ = ["Measurements", "PluginInfo", "DamperPlugin", "TruckSimulation", "VELOCITY_LIMIT", "place_road", "ENGINES",
            "pick_engine"]
 
-ENGINES = ("auto", "python-loop", "rollout", "compiled")
+ENGINES = ("auto", "rollout", "compiled", "python-loop")  #: engine names (truckride.truck.engines.registry)
 
 class TruckSimulation(TruckSetup):
     """The truck on a heightfield road, ready to run (parameters: :class:`TruckSetup`)."""
@@ -58,10 +58,10 @@ class TruckSimulation(TruckSetup):
         scheduled_road : bool
             True (default): tire controls precomputed for the run (:meth:`road_schedule`).
             False: the road is sampled under the actual hubs every period (Python loop only).
-        engine : {"auto", "python-loop", "rollout", "compiled"}
-            ``auto``: ``rollout`` for a passive run on the scheduled road, ``compiled`` for a plugin
-            with a compiled form (:func:`~truckride.truck.engines.compiled.compiled_plugin`) on the
-            scheduled road, else ``python-loop``.
+        engine : {"auto", "rollout", "compiled", "python-loop"}
+            ``auto``: the first that can run it (:func:`truckride.truck.engines.registry.pick`):
+            ``rollout`` for a passive open-loop run, ``compiled`` for a stepped truck or a plugin
+            with a compiled form, else ``python-loop``.
         leaf_forces : bool
             Record the leaves' friction and the ``leaf_<c>_force`` channels.
 
@@ -72,45 +72,18 @@ class TruckSimulation(TruckSetup):
         InputError
             An engine that cannot do what is asked, bad rates.
         """
-        from truckride.errors import InputError
-        from truckride.truck.engines.compiled import run_compiled
-        from truckride.truck.engines.loop import run_loop
-        from truckride.truck.engines.rollout import run_rollout
+        from truckride.truck.engines import registry
 
         choice("engine", engine, ENGINES)
-        open_loop = plugin is None and scheduled_road
-        if engine == "auto":
-            engine = pick_engine(self, plugin, scheduled_road)
-        if engine == "rollout":
-            if not open_loop:
-                raise InputError("engine 'rollout' runs passive trucks on the scheduled road; "
-                                 "use engine 'python-loop' for a plugin or live road sampling")
-            rec = run_rollout(self, duration, leaf_forces=leaf_forces, trace_rate=trace_rate)
-        elif engine == "compiled":
-            if not scheduled_road:
-                raise InputError("engine 'compiled' runs on the scheduled road; use engine 'python-loop' "
-                                 "for live road sampling")
-            rec = run_compiled(self, duration, plugin, trace_rate=trace_rate)
-            if not leaf_forces:
-                rec.leaf_friction = None
-        else:
-            rec = run_loop(self, duration, plugin, trace_rate=trace_rate, scheduled_road=scheduled_road)
-            if not leaf_forces:
-                rec.leaf_friction = None
+        auto = engine == "auto"
+        eng = registry.pick(self, plugin, scheduled_road) if auto else registry.engine(engine)
+        rec = eng.run(self, duration, plugin, trace_rate=trace_rate, scheduled_road=scheduled_road,
+                      leaf_forces=leaf_forces, checked=auto)
         return to_signals(self, rec, meta, output_rate)
 
 
 def pick_engine(setup, plugin, scheduled_road: bool = True) -> str:
-    """``compiled`` where the plugin's ECU has a compiled form, else ``python-loop`` (the rule of
-    ``engine="auto"`` for a run with a plugin; a passive run takes ``rollout``)."""
-    from truckride.truck.engines.compiled import available, compiled_plugin
-    from truckride.truck.plugin import PluginInfo
+    """The engine ``engine="auto"`` takes (:func:`truckride.truck.engines.registry.pick`)."""
+    from truckride.truck.engines import registry
 
-    if plugin is None:
-        if setup.stepped is not None:  # Fancher leaves, lateral tires: the compiled loop (rollout cannot)
-            return "compiled" if scheduled_road and available() else "python-loop"
-        return "rollout" if scheduled_road else "python-loop"
-    if not scheduled_road or not available() or not hasattr(plugin, "reset"):
-        return "python-loop"
-    plugin.reset(PluginInfo(list(setup.corners), setup.control_period, setup.speed, setup.params))
-    return "compiled" if compiled_plugin(plugin)[0] is not None else "python-loop"
+    return registry.pick(setup, plugin, scheduled_road).name

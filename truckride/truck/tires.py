@@ -22,9 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from truckride.truck.subsystems.tires import LOAD_RATIO_MAX
-
-__all__ = ["RoadFollower", "lateral_update", "slide_patches"]
+__all__ = ["RoadFollower"]
 
 
 class RoadFollower:
@@ -110,49 +108,3 @@ class RoadFollower:
     def static_ctrl(self) -> np.ndarray:
         """ctrl on a flat road at z = 0 with the truck at rest [N]."""
         return self.k * self.r0
-
-
-def lateral_update(fz, fz0, c0, cmin, u, c):
-    """The lateral tire forces' load dependence, per corner, from the vertical tire forces now
-    (:func:`truckride.truck.subsystems.tires.add_tire_lateral`, eq. 3): with r = clip(F_z / F_z0,
-    0, :data:`LOAD_RATIO_MAX`) the carcass spring is scaled, ``u = 1 − r`` (F = S (1 − u)), and a
-    rolling tire's slip damping (``c0`` > 0, C_α/V at the static load) too, ``c = max(c0 r, cmin)``
-    — lateral and cornering stiffness both follow the load, so the relaxation length stays; a wheel
-    in the air (r = 0) carries no lateral force.  ``c`` is 0 for a standing tire (``c0`` = 0).
-
-    Plain loops: the Python engines call it as it is and the compiled engine numba-compiles it.
-
-    Parameters
-    ----------
-    fz, fz0 : array of float
-        Vertical tire force now and at static equilibrium [N] (``fz0`` > 0).
-    c0, cmin : array of float
-        Slip damping at the static load and its floor [N·s/m] (0: a standing tire).
-    u, c : array of float
-        Receive the lateral actuators' controls [-] and the patches' damping [N·s/m].
-    """
-    for i in range(fz.shape[0]):
-        r = fz[i] / fz0[i]
-        if r < 0.0:
-            r = 0.0
-        elif r > LOAD_RATIO_MAX:
-            r = LOAD_RATIO_MAX
-        u[i] = 1.0 - r
-        c[i] = max(c0[i] * r, cmin[i]) if c0[i] > 0.0 else 0.0
-
-
-def slide_patches(alen, fy_act, patch_qadr, dmax, qpos):
-    """Friction limit of the rolling tires: a carcass deflection beyond ``dmax`` = μ F_z0 / k_y slides
-    the contact patch along, so that |F_y| = r k_y |Δ| ≤ μ F_z (r = F_z / F_z0 scales both, eq. 3 of
-    :func:`truckride.truck.subsystems.tires.add_tire_lateral`; Δ = y_c − y_p, the lateral actuator's
-    length ``alen[fy_act]``).  A wheel in the air carries no force and lands with at most ``dmax``
-    deflection (without the limit a patch left where its wheel took off landed 0.3 m aside on class
-    H at 100 km/h and kicked the truck with 640 kN).  Corners without a patch (``patch_qadr`` < 0)
-    are left alone."""
-    for i in range(fy_act.shape[0]):
-        if patch_qadr[i] >= 0:
-            e = alen[fy_act[i]]
-            if e > dmax[i]:
-                qpos[patch_qadr[i]] += e - dmax[i]
-            elif e < -dmax[i]:
-                qpos[patch_qadr[i]] += e + dmax[i]

@@ -1,14 +1,28 @@
-"""Engines that step a :class:`~truckride.truck.setup.TruckSetup` and return its raw record.
+"""Engines that step :class:`~truckride.truck.setup.TruckSetup` trucks and return their raw records.
 
-``loop`` (Python loop, a plugin every control period), ``rollout`` (a passive run in MuJoCo's C
-``rollout``), ``compiled`` (one truck and its ECU in one numba loop), ``batch`` (many trucks of one model on a thread pool, the plugin vectorised over the
-fleet).  :meth:`truckride.truck.simulate.TruckSimulation.run` picks one; the signals' ``engine``
-meta names it.
+:mod:`~truckride.truck.engines.registry` holds the three engines behind one interface — ``rollout``
+(a passive run in MuJoCo's C ``rollout``), ``compiled`` (the per-step physics and the ECU in one
+numba kernel, :mod:`~truckride.truck.engines.compiled`), ``python-loop`` (any plugin,
+:mod:`~truckride.truck.engines.loop`) — and :func:`~truckride.truck.engines.registry.pick`, the
+rule of ``engine="auto"``.  :mod:`~truckride.truck.engines.batch` runs a fleet of trucks of one
+structure with the same engines.  The signals' ``engine`` meta names the one that ran.
+
+Submodules load on first use (numba and libmujoco only with the compiled engine).
 """
 
-from truckride.truck.engines.batch import run_batch, run_batch_setups
-from truckride.truck.engines.compiled import run_compiled
-from truckride.truck.engines.loop import run_loop
-from truckride.truck.engines.rollout import run_rollout
+import importlib
 
-__all__ = ["run_loop", "run_rollout", "run_compiled", "run_batch", "run_batch_setups"]
+__all__ = ["run_loop", "run_rollout", "run_compiled", "run_batch", "run_batch_setups", "pick", "engine"]
+
+_WHERE = {"run_loop": "loop", "run_rollout": "rollout", "run_compiled": "compiled", "run_batch": "batch",
+          "run_batch_setups": "batch", "pick": "registry", "engine": "registry"}
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        return getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

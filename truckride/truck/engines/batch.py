@@ -34,43 +34,14 @@ from truckride.truck.engines.rollout import (
     load_batch_state,
     tendon_jacobian,
 )
+from truckride.truck.engines.fleet import FleetIndex, check_same_structure
+from truckride.truck.engines.registry import pick_fleet
 from truckride.truck.plugin import Measurements, PluginInfo
 from truckride.truck.record import RunRecord, to_signals
 
 __all__ = ["run_batch_setups", "run_batch", "tendon_jacobian", "CHUNK_STEPS"]  # tendon_jacobian: from rollout
 
 CHUNK_STEPS = 5000  #: physics steps per Batch.rollout call (bounds the records held per truck)
-
-
-def _same_structure(setups):
-    m0 = setups[0].model
-    keys = ("nq", "nv", "nu", "na", "nsensordata", "nbody", "njnt", "ntendon")
-    for i, s in enumerate(setups[1:], 1):
-        if any(getattr(s.model, k) != getattr(m0, k) for k in keys) or s.corners != setups[0].corners:
-            raise InputError(f"run {i} of the batch has another model structure (sizes {', '.join(keys)}); "
-                             "batch runs must differ only in roads, speeds and parameter values")
-        if s.nsub != setups[0].nsub or abs(s.control_period - setups[0].control_period) > 1e-15:
-            raise InputError(f"run {i} of the batch has another time step or control period")
-
-
-class _Fleet:
-    """Index maps between (truck, corner) and the flat axle-major corner order of the plugin."""
-
-    def __init__(self, setups):
-        s0 = setups[0]
-        self.ns, self.nc = len(setups), len(s0.corners)
-        axles = [c.rsplit("_", 1)[0] for c in s0.corners]
-        order = []
-        for a in dict.fromkeys(axles):
-            cs = [i for i, x in enumerate(axles) if x == a]
-            order += [(s, c) for s in range(self.ns) for c in cs]
-        self.truck = np.array([o[0] for o in order], dtype=np.intp)
-        self.corner = np.array([o[1] for o in order], dtype=np.intp)
-        self.names = [s0.corners[c] for c in self.corner]
-
-    def flat(self, per_truck):
-        """(n_trucks, n_corners) → flat axle-major (n_trucks · n_corners,)."""
-        return per_truck[self.truck, self.corner]
 
 
 def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, leaf_forces: bool = True,
@@ -110,7 +81,7 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
         raise InputError("the batch engine needs at least one run")
     if isinstance(nthread, bool) or not isinstance(nthread, int) or nthread < 1:
         raise InputError(f"nthread must be an integer >= 1, got {nthread!r}")
-    _same_structure(setups)
+    check_same_structure(setups)
     if duration is None:
         duration = min(s.duration for s in setups)
     n = setups[0].n_periods(duration)[1]
@@ -124,22 +95,16 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
         s.reset()
         hx, z, sx = s.road_schedule(n)
         tables.append((hx, z, s.tire_controls(z, sx)))
-    stepped = s0.stepped is not None  # Fancher leaves, lateral tires: not open-loop
-    if (plugin is not None and compiled and _fleet_compiles(setups, plugin)) or (plugin is None and stepped):
-        from truckride.truck.engines.compiled import available, run_compiled_fleet
+    kind = pick_fleet(s0, plugin, compiled=compiled)
+    if kind == "compiled":
+        from truckride.truck.engines.compiled import run_compiled_fleet
 
-        if not available():
-            raise InputError(f"{s0.stepped}: the batch engine steps such trucks compiled and needs numba; "
-                             "run them one by one (engine 'python-loop')")
         rec_sd, rec_qc, rec_damp, rec_fric = run_compiled_fleet(setups, plugin, n, tables, nthread=nthread)
         what = "compiled plugin" if plugin is not None else "compiled, passive"
         engine = f"batch ({ns} trucks, {nthread} threads, {what})"
         return _signals(setups, tables, rec_sd, rec_qc if leaf_forces else None, rec_damp, engine, meta, output_rate,
                         rec_fric=rec_fric if leaf_forces else None,
                         final=[(s.data.qpos.copy(), s.data.qvel.copy()) for s in setups])
-    if stepped:
-        raise InputError(f"{s0.stepped}: the batch engine runs such trucks with a compiled plugin only; "
-                         "run them one by one (engine 'compiled' or 'python-loop')")
     b = Batch(m, nsim=ns, nthread=nthread, persistent=True)
     b.set_models([s.model for s in setups])
     load_batch_state(b, setups)
@@ -170,7 +135,7 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
             k += kp
         engine = f"batch-rollout ({ns} trucks, {nthread} threads)"
     else:
-        fleet = _Fleet(setups)
+        fleet = FleetIndex(setups)
         _plugin_loop(b, setups, plugin, fleet, U, n, rec_sd, rec_qc, rec_damp)
         engine = f"batch ({ns} trucks, {nthread} threads, vectorised plugin)"
     final = list(zip(b.bind("qpos").copy(), b.bind("qvel").copy(), strict=True))  # the energy balance's ends
@@ -195,18 +160,6 @@ def _signals(setups, tables, rec_sd, rec_qc, rec_damp, engine, meta, output_rate
                         None if final is None else final[i])
         sigs.append(to_signals(s, rec, {"batch": f"{i}/{ns}", **(meta or {})}, output_rate))
     return sigs
-
-
-def _fleet_compiles(setups, plugin) -> bool:
-    """Whether the fleet's plugin has a compiled form (reset for the fleet's corners to find out)."""
-    from truckride.truck.engines.compiled import available, compiled_plugin
-
-    if not available() or not hasattr(plugin, "reset"):
-        return False
-    s0 = setups[0]
-    fleet = _Fleet(setups)
-    plugin.reset(PluginInfo(list(fleet.names), s0.control_period, s0.speed, s0.params, n_trucks=len(setups)))
-    return compiled_plugin(plugin)[0] is not None
 
 
 def _plugin_loop(b, setups, plugin, fleet, U, n, rec_sd, rec_qc, rec_damp):

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from truckride.errors import InputError
 from truckride.truck.plugin import Measurements, PluginInfo
 from truckride.truck.record import RunRecord
 from truckride.truck.setup import TireSchedule, site_channel
@@ -78,6 +77,9 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
              chunk_periods: int = 10000) -> RunRecord | None:
     """Integrate ``duration`` [s] with ``plugin`` in the loop; the raw record (and ``setup.qpos_trace``).
 
+    What it cannot run (an enveloping tire or longitudinal tire forces on the live road) is refused
+    by the engine registry (:mod:`truckride.truck.engines.registry`) before it starts.
+
     Parameters
     ----------
     setup : truckride.truck.setup.TruckSetup
@@ -99,9 +101,6 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
 
     T, n = setup.n_periods(duration)
     m, d = setup.model, setup.data
-    if not scheduled_road and setup.tire_model != "point":
-        raise InputError(f"tire model {setup.tire_model!r} (enveloping) needs the scheduled road; "
-                         "use scheduled_road=True")
     every = setup.trace_every(trace_rate)
     setup.reset()
     nc = len(setup.corners)
@@ -132,8 +131,6 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
     rec_road = np.empty((C, nc))
     rec_hubx = np.empty((C, nc))
     act = setup.sched_act  # the tires' controls (and their longitudinal forces, BuildOptions.tire_fx)
-    if not scheduled_road and setup.fx_act.size:
-        raise InputError("longitudinal tire forces (tire_fx) need the scheduled road; use scheduled_road=True")
     tire_ctrl = (d.ctrl[int(act[0]):int(act[-1]) + 1]
                  if np.array_equal(act, np.arange(act[0], act[0] + act.size)) else None)
     dmp = setup.damper_act

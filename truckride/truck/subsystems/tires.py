@@ -75,7 +75,7 @@ def add_tire_lateral(spec, ab, side: str, sign: float, *, speed: float | None = 
 
     The lateral force needs the vertical load; every control period the engines set, from the last
     step's vertical tire force F_z and its static value F_z0 (r = F_z / F_z0 capped at
-    :data:`LOAD_RATIO_MAX`; :func:`truckride.truck.tires.lateral_update`)::
+    :data:`LOAD_RATIO_MAX`; :func:`truckride.truck.kernels.lateral_update`)::
 
         rolling:  C_α/V → r C_α/V (at least h k_y)        standing:  F_y = r S          (3)
 
