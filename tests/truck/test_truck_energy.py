@@ -105,7 +105,7 @@ def test_a_semi_active_ecu_is_no_energy_source(road, realistic):
     assert e["negative_dissipation"] == [], e["dissipated_by_J"]
     for c in sim.corners:
         assert e["dissipated_by_J"][f"damper_{c}"] > 0
-        if sim.fancher is not None:
+        if sim.leaves is not None:
             assert e["dissipated_by_J"][f"leaf_{c}_friction"] > 0
 
 

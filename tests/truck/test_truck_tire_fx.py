@@ -101,7 +101,7 @@ def test_slope_force_acts_through_the_hub_and_the_slip_force_at_the_contact():
     dq = base - d.qfrc_actuator
     assert abs(dq[w["front"]]) < 1e-6 and abs(dq[w["rear"]]) < 1e-6
     # the slip springs: only on the driven rear axle, their moment on its wind-up = F_x · R
-    assert [m.actuator(int(a)).name for a in s.slip_act] == ["tire_rear_L_fxs", "tire_rear_R_fxs"]
+    assert [m.actuator(int(a)).name for a in s.springs.slip_act] == ["tire_rear_L_fxs", "tire_rear_R_fxs"]
     jac = np.zeros((3, m.nv))
     site = m.site("axle_rear_L_contact").id
     mujoco.mj_jacSite(m, d, jac, None, site)

@@ -170,7 +170,7 @@ class EnergyLayout:
         tires = [int(a) for a in setup.tires.act]
         self.tire_act = np.array(tires, dtype=np.intp)
         self.tire_k, self.tire_c, self.tire_r0 = (-bp[tires, 1], -bp[tires, 2], np.asarray(setup.tires.r0, float))
-        idx, par = setup.lateral_pack() if setup.spring_act.size else (np.zeros((4, 0), np.intp), np.zeros((6, 0)))
+        idx, par = setup.springs.pack() if setup.springs.size else (np.zeros((4, 0), np.intp), np.zeros((6, 0)))
         self.spring_act = idx[1].astype(np.intp)
         self.spring_tire = np.array([tires.index(int(a)) for a in idx[0]], dtype=np.intp)  # corner column
         self.spring_dof = idx[2].astype(np.intp)
@@ -229,8 +229,8 @@ class EnergyLayout:
     @property
     def spring_par(self):
         """F_z0, slip damping at the static load and its floor of the load-scaled springs, as the
-        last reset packed them (:meth:`TruckSetup.lateral_pack`)."""
-        return self.setup.lateral_pack()[1][:3]
+        last reset packed them (:meth:`~truckride.truck.components.LoadScaledSprings.pack`)."""
+        return self.setup.springs.pack()[1][:3]
 
     def rows(self, sd):
         """The audit's compact rows of ``sensordata`` rows (one gather): joint and tendon velocities,

@@ -19,6 +19,7 @@ import numpy as np
 
 from truckride._validate import choice, in_range, positive
 from truckride.errors import InputError, UnstableSimulationError
+from truckride.truck.components import FancherLeaves, LoadScaledSprings
 
 __all__ = ["TruckSetup", "TireSchedule", "VELOCITY_LIMIT", "TIRE_MODELS", "place_road", "site_channel"]
 
@@ -261,55 +262,16 @@ class TruckSetup:
             raise InputError("the truck has longitudinal tire forces on some corners only")
         self.sched_act = np.concatenate([self.tires.act, self.fx_act]).astype(np.intp)
         self._fz0 = np.zeros(len(self.corners))
-        # lateral tire springs (TireParams.lateral_stiffness): scaled by the vertical load every
-        # period (truckride.truck.kernels.lateral_update); empty without lateral freedom
+        # the tire springs that follow the vertical loads every period (lateral, longitudinal slip)
+        # and the Fancher leaves' friction after every step: components with begin/step
         fy = [aid(f"tire_{c}_fy") for c in self.corners]
         self.fy_act = np.array([a for a in fy if a >= 0], dtype=np.intp)
-        # the load-scaled tire springs, one row each: the lateral springs (corner order), then the
-        # driven tires' longitudinal slip springs (tire_<c>_fxs): corner, spring actuator, patch dof
-        # and qpos address (−1: a standing tire's), the patch's slip damping at the static load
-        # [N s/m] and the floor h k that keeps an unloaded patch stable and under its wheel
-        rows = []
-        for i in range(len(self.corners)):
-            if fy[i] >= 0:
-                rows.append((i, fy[i], int(self.patch_dof[i]), int(self.patch_qadr[i])))
-        for i, c in enumerate(self.corners):
-            a = aid(f"tire_{c}_fxs")
-            if a >= 0:
-                j = m.joint(f"tire_slip_{c}_x")
-                rows.append((i, a, int(j.dofadr[0]), int(j.qposadr[0])))
-        r = np.array(rows, dtype=np.intp).reshape(-1, 4)
-        self.spring_corner, self.spring_act, self.spring_dof, self.spring_qadr = (r[:, k].copy() for k in range(4))
-        self.spring_c0 = np.array([float(m.dof_damping[i]) if i >= 0 else 0.0 for i in self.spring_dof])
-        self.spring_cmin = m.opt.timestep * -m.actuator_biasprm[self.spring_act, 1]
-        self.spring_dmax = np.zeros(len(rows))  # μ F_z0 / k, set with F_z0 by reset()
-        self.slip_act = self.spring_act[self.fy_act.size:].copy()  # the longitudinal slip springs
-        self._lat_pack = None  # the tire hook's packed arrays (lateral_step), rebuilt after each reset
-        self._spring_hook = self._fancher_hook = None  # truckride.truck.kernels, compiled on first use
-        # Fancher leaf friction (SuspensionParams.friction_model): motors leaf_<c>_fric and the law's
-        # per-corner constants F_c0 [N], k/W [1/m], β [m] (truckride.truck.leaf_friction, eq. 2)
+        friction = {a.name: a.tire.friction for a in self.params.axles}
+        self.springs = LoadScaledSprings(m, self.corners, self.patch_dof, self.patch_qadr, friction)
         fr = [aid(f"leaf_{c}_fric") for c in self.corners]
         self.fric_act = np.array([a for a in fr if a >= 0], dtype=np.intp)
-        if self.fric_act.size and self.fric_act.size != len(self.corners):
-            raise InputError("Fancher leaf friction on some axles only; give every axle the same friction_model")
-        if self.fric_act.size:
-            sus = {a.name: a.suspension for a in self.params.axles}
-            s_of = [sus[c.rsplit("_", 1)[0]] for c in self.corners]
-            W = {c: self.truck_spec.leaf_rate[c] * -2.0 * self.truck_spec.leaf_rest[c] for c in self.corners}
-            self.fancher = (np.array([0.5 * s.friction_force for s in s_of]),
-                            np.array([self.truck_spec.leaf_rate[c] / max(W[c] / 2.0, 1e-9) for c in self.corners]),
-                            np.array([s.friction_beta for s in s_of]))
-        else:
-            self.fancher = None
-        # the leaves' fixed-tendon joint coefficients (corner × dof) and the step: the Fancher hook
-        # takes the leaf lengths of the state after each step as ten_length + h Σ c_j q̇_j
-        # (TruckSetup.fancher_step; mj_step leaves ten_length at the step's starting state)
-        lcoef = np.zeros((len(self.corners), m.nv))
-        for k, t in enumerate(self.leaf_ids):
-            for w in range(int(m.tendon_adr[t]), int(m.tendon_adr[t] + m.tendon_num[t])):
-                if m.wrap_type[w] == mujoco.mjtWrap.mjWRAP_JOINT:
-                    lcoef[k, int(m.jnt_dofadr[m.wrap_objid[w]])] += float(m.wrap_prm[w])
-        self.leaf_lag = (np.ascontiguousarray(lcoef), float(m.opt.timestep))
+        self.leaves = (FancherLeaves(m, self.params, self.corners, self.leaf_ids, self.fric_act, self.truck_spec.leaf_rate,
+                                     self.truck_spec.leaf_rest) if self.fric_act.size else None)
 
     @property
     def lateral(self) -> bool:
@@ -319,14 +281,14 @@ class TruckSetup:
     @property
     def load_scaled(self) -> bool:
         """The truck has tire springs that follow the vertical loads every period (lateral springs,
-        longitudinal slip springs): the engines call :meth:`lateral_step` after every period."""
-        return bool(self.spring_act.size)
+        longitudinal slip springs): the engines step :attr:`springs` after every period."""
+        return bool(self.springs.size)
 
     @property
     def stepped(self) -> str | None:
         """Why the truck needs the engine between steps (Fancher leaves, load-scaled tire springs),
         or None: open-loop engines (rollout, the batch rollout) cannot run such a truck."""
-        if self.fancher is not None:
+        if self.leaves is not None:
             return "Fancher leaf friction is updated every step"
         if self.lateral:
             return "the lateral tire forces follow the vertical loads every period"
@@ -335,77 +297,27 @@ class TruckSetup:
         return None
 
     def update_lateral(self, d=None, m=None) -> None:
-        """Set the tire springs' load dependence from the vertical tire forces now (eq. 3 of
-        :func:`truckride.truck.subsystems.tires.add_tire_lateral`: the springs' controls, the rolling
-        tires' patch damping in the model, the friction limit); a no-op without such springs."""
-        if self.spring_act.size:
+        """The load-scaled tire springs (:attr:`springs`) from the vertical tire forces now, on ``d``
+        (default :attr:`data`); a no-op without such springs."""
+        if self.springs.size:
             d = self.data if d is None else d
             m = self.model if m is None else m
-            self.lateral_step(d.actuator_force, d.actuator_length, d.ctrl, d.qpos, m.dof_damping)
-
-    def lateral_step(self, actuator_force, actuator_length, ctrl, qpos, dof_damping) -> None:
-        """:meth:`update_lateral` on one truck's arrays (a batch's bound rows, its model's dof_damping);
-        :func:`truckride.truck.kernels.load_scaled_springs`, numba-compiled where numba is (the Python
-        loop calls this every period: its arrays packed into two keep numba's dispatch short)."""
-        hook = self._spring_hook
-        if hook is None:  # numba-compiled on first use (truckride.truck.kernels)
-            from truckride.truck.kernels import compiled, load_scaled_springs
-
-            hook = self._spring_hook = compiled(load_scaled_springs)
-        idx, par = self.lateral_pack()
-        hook(actuator_force, ctrl, dof_damping, actuator_length, qpos, idx, par)
-
-    def lateral_pack(self):
-        """The load-scaled tire springs' constants in two arrays, packed once per reset (F_z0 and
-        μ F_z0/k come with it): ``idx`` (4, n) vertical tire actuators, spring actuators, patch dofs,
-        patch qpos addresses; ``par`` (6, n) F_z0, slip damping, its floor, deflection limit and two
-        scratch rows (:func:`truckride.truck.kernels.load_scaled_springs`; n = 0 without such
-        springs).  Rows: the lateral springs, then the longitudinal slip springs."""
-        if self._lat_pack is None:
-            n = self.spring_act.size
-            idx = np.ascontiguousarray(np.stack([self.tires.act[self.spring_corner], self.spring_act,
-                                                 self.spring_dof, self.spring_qadr]).reshape(4, n), dtype=np.intp)
-            par = np.ascontiguousarray(np.stack([self._fz0[self.spring_corner], self.spring_c0, self.spring_cmin,
-                                                 self.spring_dmax, np.zeros(n), np.zeros(n)]).reshape(6, n))
-            self._lat_pack = (idx, par)
-        return self._lat_pack
-
-    def fancher_begin(self, d=None) -> None:
-        """The Fancher leaves' friction state at the equilibrium now (no friction, compression
-        measured from here), for :meth:`fancher_step`; a no-op without them."""
-        if self.fancher is not None:
-            d = self.data if d is None else d
-            nc = len(self.corners)
-            self._fan_state = (np.zeros(nc), np.zeros(nc), d.ten_length[self.leaf_ids].copy(), np.zeros(nc))
+            self.springs.step(d.actuator_force, d.actuator_length, d.ctrl, d.qpos, m.dof_damping)
 
     def step_period(self, d=None) -> None:
         """One control period of physics on ``d`` (default :attr:`data`): ``mj_step`` × :attr:`nsub`,
-        with the Fancher leaves' friction after every step (:meth:`fancher_step`, from
-        :meth:`fancher_begin`'s state) where the truck has them."""
+        with the Fancher leaves' friction after every step (:attr:`leaves`, from the state their
+        :meth:`~truckride.truck.components.FancherLeaves.begin` set) where the truck has them."""
         import mujoco
 
         d = self.data if d is None else d
-        if self.fancher is None:
+        if self.leaves is None:
             mujoco.mj_step(self.model, d, self.nsub)
             return
+        step = self.leaves.step
         for _ in range(self.nsub):
             mujoco.mj_step(self.model, d)
-            self.fancher_step(d.ten_length, d.ctrl, d.qvel)
-
-    def fancher_step(self, ten_length, ctrl, qvel) -> None:
-        """After one physics step: the Fancher leaves' friction from the leaf lengths of the new state
-        (``ten_length`` + h Σ c_j q̇_j, :attr:`leaf_lag`) into the motors' ``ctrl``
-        (:func:`truckride.truck.kernels.fancher_leaves`, the function every engine applies), on one
-        truck's arrays (its mjData's or a batch's bound rows)."""
-        g, dp, L0, dn = self._fan_state
-        fc0, kw, beta = self.fancher
-        lcoef, h = self.leaf_lag
-        hook = self._fancher_hook
-        if hook is None:  # numba-compiled on first use (truckride.truck.kernels)
-            from truckride.truck.kernels import compiled, fancher_leaves
-
-            hook = self._fancher_hook = compiled(fancher_leaves)
-        hook(ten_length, qvel, lcoef, h, self.leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl, self.fric_act)
+            step(d.ten_length, d.ctrl, d.qvel)
 
     def sensor_adr(self, name: str) -> int:
         """Address of sensor ``name`` in ``sensordata``."""
@@ -455,9 +367,7 @@ class TruckSetup:
 
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
-        if self.spring_act.size:  # the patches' slip damping at the static load (a previous run scaled it)
-            rolling = self.spring_dof >= 0
-            m.dof_damping[self.spring_dof[rolling]] = self.spring_c0[rolling]
+        self.springs.restore(m)  # the patches' slip damping at the static load (a previous run scaled it)
         d.qvel[self.xdof] = self.speed
         if self.rolling_dof >= 0:
             d.qvel[self.rolling_dof] = self.speed
@@ -496,12 +406,9 @@ class TruckSetup:
         # energy audit (truckride.truck.energy): the state every run starts from (its stored energy)
         self.reset_state = (d.qpos.copy(), d.qvel.copy())
         self._fz0 = d.actuator_force[self.tires.act].copy()  # static tire loads [N] (tire_fx, lateral)
-        if self.spring_act.size:  # the rolling tires' friction limit as a carcass deflection
-            k = -m.actuator_biasprm[self.spring_act, 1]
-            mu = {a.name: a.tire.friction for a in self.params.axles}
-            mu_c = np.array([mu[self.corners[i].rsplit("_", 1)[0]] for i in self.spring_corner])
-            self.spring_dmax = mu_c * self._fz0[self.spring_corner] / k
-            self._lat_pack = None
+        self.springs.begin(self.tires.act, self._fz0)  # the friction limit follows the static loads
+        if self.leaves is not None:
+            self.leaves.begin(d.ten_length)
         return res
 
     # ------------------------------------------------------------------ road

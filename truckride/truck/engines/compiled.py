@@ -55,7 +55,7 @@ Corners = namedtuple("Corners", "truck corner damp_act defl_adr vel_adr bw_adr s
 #: the Fancher leaves (``on`` False: none): tendons, joint coefficients, step, equilibrium lengths,
 #: friction state g and last compression per truck, the law's constants per truck, the motors
 Leaves = namedtuple("Leaves", "on leaf_ids lcoef h L0 g dp fc0 kw beta fric_act")
-#: the load-scaled tire springs (:meth:`TruckSetup.lateral_pack`): idx (4, n) and par per truck
+#: the load-scaled tire springs (:meth:`~truckride.truck.components.LoadScaledSprings.pack`): idx (4, n), par per truck
 Springs = namedtuple("Springs", "idx par")
 #: the ECU kernel's arrays (:class:`~truckride.control.compiled.CompiledECU` and its outputs)
 EcuState = namedtuple("EcuState", "icfg fcfg sig term_kind term_p0 term_s0 term_ns term_w corner_t0 corner_nt P S "
@@ -188,9 +188,9 @@ def _kernel_state(setups, cpl, rows: int, every: int = 0, n_trace: int = 1):
                       f(s0.vel_adr, dtype=np.intp),
                       np.stack([s0.body_z_adr, s0.wheel_z_adr, s0.body_vz_adr]).astype(np.intp),
                       f([s.static_sensordata for s in setups], dtype=float))
-    if s0.fancher is not None:  # each truck's law constants and friction state (compression from its equilibrium)
-        fan_c = [f(np.stack([s.fancher[k] for s in setups]), dtype=float) for k in range(3)]
-        lcoef, h = s0.leaf_lag
+    if s0.leaves is not None:  # each truck's law constants and friction state (compression from its equilibrium)
+        fan_c = [f(np.stack([s.leaves.constants[k] for s in setups]), dtype=float) for k in range(3)]
+        lcoef, h = s0.leaves.lcoef, s0.leaves.h
         leaves = Leaves(True, f(s0.leaf_ids, dtype=np.intp), lcoef, float(h),
                         f([s.data.ten_length[s.leaf_ids] for s in setups], dtype=float), np.zeros((ns, nc)),
                         np.zeros((ns, nc)), *fan_c, f(s0.fric_act, dtype=np.intp))
@@ -198,7 +198,7 @@ def _kernel_state(setups, cpl, rows: int, every: int = 0, n_trace: int = 1):
         z = np.zeros((ns, 0))
         leaves = Leaves(False, np.zeros(0, np.intp), np.zeros((0, m0.nv)), 0.0, z, z.copy(), z.copy(), z.copy(),
                         z.copy(), z.copy(), np.zeros(0, np.intp))
-    springs = Springs(s0.lateral_pack()[0], f([s.lateral_pack()[1] for s in setups]))
+    springs = Springs(s0.springs.pack()[0], f([s.springs.pack()[1] for s in setups]))
     out = cpl.outputs()
     ecu = EcuState(cpl.icfg, cpl.fcfg, cpl.sig, cpl.term_kind, cpl.term_p0, cpl.term_s0, cpl.term_ns, cpl.term_w,
                    cpl.corner_t0, cpl.corner_nt, cpl.P, cpl.S, cpl.damper_kind, cpl.c_lo, cpl.c_hi, cpl.c_passive,

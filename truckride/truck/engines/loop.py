@@ -159,13 +159,12 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
         rec_fric[0, fric_cols] = d.efc_force[fric_rows]
     step = mujoco.mj_step
     check = setup.check_stable
-    fan = setup.fancher
+    fan = setup.leaves
     lateral = setup.update_lateral if setup.load_scaled else None
     fast = (U is not None and tire_ctrl is not None and step_fn is None and not every and fan is None
             and lateral is None)
     if fan is not None:  # Fancher leaves: their friction after every physics step (leaf_friction eq. 1)
-        setup.fancher_begin(d)  # compression from the equilibrium
-        fan_g = setup._fan_state[0]
+        fan_g = fan.state[0]  # from the equilibrium (TruckSetup.reset began the leaves there)
 
     def flush(k0, rows):
         """Finish rows [0, rows) of the buffers (instants k0 …) and hand them on."""

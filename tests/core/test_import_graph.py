@@ -1,0 +1,142 @@
+"""The package's import graph, built from the source: no circle, and no import from a lower layer up.
+
+Every ``import`` and ``from … import`` of every module under ``truckride/`` counts, at module level
+or inside a function (a lazy import ties two files just as much).  A package's ``__init__`` that
+only hands names on lazily (PEP 562 ``__getattr__``) is read like any other module.
+
+The layers are the README's rooms from the ground up (the data path: parameters → model →
+simulation → signals → comfort → reports, the analytic models beside it); a module may import its
+own layer's and lower layers' modules only.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2] / "truckride"
+
+#: bottom to top; a name is a top-level module or package of ``truckride``
+LAYERS = [
+    {"errors", "_jit", "_lazy", "units", "_validate", "_io", "render", "data", "signals"},
+    {"flex_chassis", "driver", "damper", "terrain", "comfort"},
+    {"params", "seat"},
+    {"control"},
+    # the analytic models beside the MuJoCo truck: each cross-checks the other (no file circle)
+    {"modal", "truck", "range_checks", "rig"},
+    {"studies", "env", "validate"},
+    {"experiments"},
+    {"cli", "__main__", "_warm"},
+]
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(ROOT.parent).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _imports(path: Path, name: str) -> set[str]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    pkg = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names if a.name.startswith("truckride")}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.split(".")
+                base = base[:len(base) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            if mod.startswith("truckride"):
+                out.add(mod)
+                out |= {f"{mod}.{a.name}" for a in node.names}
+    return out
+
+
+def _graph():
+    files = {_module_name(p): p for p in ROOT.rglob("*.py")}
+    graph = {}
+    for name, path in files.items():
+        targets = set()
+        for imp in _imports(path, name):
+            # the most specific module the import names (``from pkg import mod`` names a module)
+            while imp and imp not in files:
+                imp = imp.rsplit(".", 1)[0] if "." in imp else ""
+            if imp and imp != name:
+                targets.add(imp)
+        graph[name] = targets
+    return graph
+
+
+def _cycles(graph):
+    """Strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+    counter = [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return out
+
+
+def _layer(name: str) -> int:
+    top = name.split(".")[1] if "." in name else "__init__"
+    for i, room in enumerate(LAYERS):
+        if top in room:
+            return i
+    raise AssertionError(f"module {name} is in no layer: add its room to LAYERS (and the README's room table)")
+
+
+def test_the_import_graph_has_no_circle():
+    cycles = _cycles(_graph())
+    assert not cycles, "import circles: " + "; ".join(" -> ".join(c) for c in cycles)
+
+
+def test_no_import_runs_from_a_lower_layer_up():
+    graph = _graph()
+    up = []
+    for src, targets in graph.items():
+        if src == "truckride":
+            continue  # the package's face hands on names of every room
+        for dst in targets:
+            if dst != "truckride" and _layer(dst) > _layer(src):
+                up.append(f"{src} -> {dst}")
+    assert not up, "imports from a lower layer up: " + ", ".join(sorted(up))
+
+
+def test_the_graph_reader_sees_lazy_and_relative_imports(tmp_path):
+    """The reader is not blind: a lazy import inside a function and a relative import are arrows."""
+    pkg = tmp_path / "truckride" / "a"
+    pkg.mkdir(parents=True)
+    f = pkg / "m.py"
+    f.write_text("def g():\n    from truckride.b import x\n\nfrom . import sibling\n", encoding="utf-8")
+    got = _imports(f, "truckride.a.m")
+    assert {"truckride.b", "truckride.b.x", "truckride.a", "truckride.a.sibling"} <= got
+    assert _cycles({"a": {"b"}, "b": {"a"}, "c": {"a"}}) == [["a", "b"]]
