@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 OUT ?= out/demo
 
-.PHONY: setup demo test test-slow bench lint clean
+.PHONY: setup demo test test-slow bench lint clean warm
 
 $(STAMP): pyproject.toml Makefile
 	@$(PY) -m venv $(VENV) 2>/dev/null || { \
@@ -18,9 +18,15 @@ $(STAMP): pyproject.toml Makefile
 	else echo "note: not root, libosmesa6 not installed; rendering will use EGL"; fi
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e ".[dev,control,stats,parallel,gym]"
+	@# numba kernels compiled once here (cached on disk), so the first drive does not compile them
+	-$(BIN)/python -m truckride._warm --quiet
 	@touch $(STAMP)
 
 setup: $(STAMP)
+
+# Compile the numba kernels again (after editing a kernel's source; `make setup` does it once).
+warm: $(STAMP)
+	$(BIN)/python -m truckride._warm
 
 # The main job: the MuJoCo truck over an ISO 8608 class C road, ISO 2631 report, plots, video.
 demo: $(STAMP)

@@ -3,12 +3,9 @@
 Run: ``python benchmarks/bench_control.py [--quick]``. For every registered law: ``ECU.update``
 (sensor model, law, semi-active projection, inverse damper model) plus ``damper.step`` for the 4
 corners of a truck, with the ideal continuously variable, the on-off and the thesis Bouc–Wen MR
-damper, each timed twice:
-
-* ``before`` — inside :func:`truckride.damper.array_paths`: the NumPy array path of the damper
-  models, the projection and the ECU (the only path before the small-vector fast path existed);
-* ``after`` — the default float path for <= 16 corners (bit-identical results, see
-  ``tests/damper/test_damper_fast_paths.py`` and ``tests/control/test_control_fast_paths.py``).
+damper. The law is its registered scalar function (:mod:`truckride.control.kernels`), evaluated on
+the 4 corners in one compiled call; envelope, projection and inverse run on Python floats for these
+few corners (:mod:`truckride.damper.base`).
 
 Beside them: a bare passive step (``F = -c v``, one numpy call, no ECU), the full
 :class:`~truckride.control.TruckPlugin` step (measurement extraction, ECU, damper, log) on
@@ -27,7 +24,7 @@ import time
 import numpy as np
 
 from truckride.control import ECU, TruckPlugin, controller_names, get_controller
-from truckride.damper import BoucWenMRDamper, IdealVariableDamper, OnOffDamper, array_paths
+from truckride.damper import BoucWenMRDamper, IdealVariableDamper, OnOffDamper
 
 N_CORNERS = 4
 N_STEPS = 1000
@@ -164,30 +161,23 @@ def main(argv=None) -> None:
     print(f"bare passive step (numpy F = -c v, no ECU): {bare:.2f} µs")
     if truck is not None:
         print(f"MuJoCo truck, one 1 ms control period without plugin: {truck:.1f} µs")
-    with array_paths():
-        plug_before = bench_plugin(sig)
-    plug_after = bench_plugin(sig)
-    line = f"TruckPlugin.step (skyhook, ideal, log): before {plug_before:.1f} µs, after {plug_after:.1f} µs"
+    plug = bench_plugin(sig)
+    line = f"TruckPlugin.step (skyhook, ideal, log): {plug:.1f} µs"
     if truck is not None:
-        line += f" ({100 * plug_before / truck:.0f} % -> {100 * plug_after / truck:.0f} % of the truck period)"
+        line += f" ({100 * plug / truck:.0f} % of the truck period)"
     print(line)
-    head = f"{'controller':<20}" + "".join(f"{d + ' bef':>12}{d + ' aft':>12}" for d in dampers) + f"{'speed-up':>9}"
+    head = f"{'controller':<20}" + "".join(f"{d + ' µs':>12}" for d in dampers)
     if truck is not None:
-        head += f"{'% truck':>15}"
+        head += f"{'% truck':>9}"
     print(head)
     print("-" * len(head))
     for name in names:
-        cost = {}
-        for d, cls in dampers.items():
-            with array_paths():
-                cost[d, "b"] = bench_controller(name, cls(), sig)
-            cost[d, "a"] = bench_controller(name, cls(), sig)
-        row = f"{name:<20}" + "".join(f"{cost[d, 'b']:>12.1f}{cost[d, 'a']:>12.1f}" for d in dampers)
-        row += f"{cost['ideal', 'b'] / cost['ideal', 'a']:>8.1f}x"
+        cost = {d: bench_controller(name, cls(), sig) for d, cls in dampers.items()}
+        row = f"{name:<20}" + "".join(f"{cost[d]:>12.1f}" for d in dampers)
         if truck is not None:
-            row += f"{100 * cost['ideal', 'b'] / truck:>8.0f}%->{100 * cost['ideal', 'a'] / truck:.0f}%"
+            row += f"{100 * cost['ideal'] / truck:>8.0f}%"
         print(row)
-    print("speed-up and % truck use the ideal damper; % truck = ECU cost / truck period without plugin.")
+    print("% truck uses the ideal damper: ECU cost / truck period without plugin.")
 
 
 if __name__ == "__main__":

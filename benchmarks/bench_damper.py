@@ -5,9 +5,10 @@ motion at the 1 kHz control rate; the figure is the mean wall time per ``step`` 
 The plain viscous damper is the floor (input checks and one multiply); Spencer's model
 splits a 1 ms step into 4 sub-steps of 0.25 ms (see ``SpencerMRDamper.max_substep``).
 
-Each model is timed twice: ``array`` inside :func:`truckride.damper.array_paths` (the NumPy
-path, the only one before the small-vector fast path) and ``float`` (the default for <= 16
-dampers; bit-identical, ``tests/damper/test_damper_fast_paths.py``). Thread CPU time.
+Each model is timed twice, the path chosen by the inputs' type: ``numpy`` with the 4 corners as a
+(4, 1) column (not a small vector: the NumPy path on the same 4 elements) and ``float`` with a 1-d
+array of 4 (the float loops for <= 16 dampers; bit-identical, ``tests/damper/test_damper_paths.py``).
+Spencer's model chooses by size alone, so both of its columns are its float loop. Thread CPU time.
 
 Run: ``.venv/bin/python benchmarks/bench_damper.py``
 """
@@ -24,7 +25,6 @@ from truckride.damper import (
     OnOffDamper,
     SpencerMRDamper,
     ViscousDamper,
-    array_paths,
     inverse_command,
 )
 
@@ -66,34 +66,26 @@ def main() -> None:
     ]
     base = None
     print(f"damper step, 4 corners, dt = {dt * 1e3:g} ms, {n} steps (best of 3, thread CPU time)")
-    print(f"{'model':<30} {'array us':>9} {'float us':>9} {'x viscous':>10}")
+    print(f"{'model':<30} {'numpy us':>9} {'float us':>9} {'x viscous':>10}")
+    xc, vc = x[:, :, None].copy(), v[:, :, None].copy()
     for name, d, cmd in cases:
-        with array_paths():
-            us_a = time_steps(d, x, v, dt, cmd)
+        us_a = time_steps(d, xc, vc, dt, cmd[:, None].copy())
         us = time_steps(d, x, v, dt, cmd)
         base = base or us
         print(f"{name:<30} {us_a:9.1f} {us:9.1f} {us / base:10.1f}")
     # Inverse model per control step, 4 corners: closed form (both paths) and 40 bisection halvings.
-    d = SpencerMRDamper()
-    d.step(x[0], v[0], dt, np.zeros(4))
-    f = np.full(4, 500.0)
     for label, kw in (("closed form", {}), ("bisection", {"method": "bisection"})):
         res = []
-        for ctx in (array_paths, None):
-            with ctx() if ctx else _Null():
-                t0 = time.thread_time()
-                for k in range(200):
-                    inverse_command(d, f, x[k], v[k], **kw)
-                res.append((time.thread_time() - t0) / 200 * 1e6)
+        for col in (True, False):
+            d = SpencerMRDamper()
+            xs, vs = (xc, vc) if col else (x, v)
+            d.step(xs[0], vs[0], dt, np.zeros(xs[0].shape))
+            f = np.full(xs[0].shape, 500.0)
+            t0 = time.thread_time()
+            for k in range(200):
+                inverse_command(d, f, xs[k], vs[k], **kw)
+            res.append((time.thread_time() - t0) / 200 * 1e6)
         print(f"{'Spencer inverse, ' + label:<30} {res[0]:9.1f} {res[1]:9.1f} {res[1] / base:10.1f}")
-
-
-class _Null:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *a):
-        return False
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ import numpy as np
 
 from truckride.errors import InputError
 
-__all__ = ["positive", "non_negative", "in_range", "choice", "finite_array"]
+__all__ = ["positive", "non_negative", "in_range", "choice", "finite_array", "positive_int"]
 
 
 def _fmt(value) -> str:
@@ -52,6 +52,14 @@ def in_range(name: str, value, lo: float, hi: float, unit: str = "", *, closed: 
             f"{name} must be in {br[0]}{lo:g}, {hi:g}{br[1]}{' ' + unit if unit else ''}, got {_fmt(v)}"
         )
     return v
+
+
+def positive_int(name: str, value) -> int:
+    """Return ``value`` if it is an integer >= 1 (a count: threads, workers, environments; a bool is
+    not one), else raise InputError ``<name> must be an integer >= 1, got <value>``."""
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        raise InputError(f"{name} must be an integer >= 1, got {value!r}")
+    return int(value)
 
 
 def choice(name: str, value: str, allowed: Iterable[str]) -> str:

@@ -168,13 +168,38 @@ def test_block_size_invariance(truck):
     assert sc.result().mtvv == ref.mtvv and sc.result().a_w == pytest.approx(ref.a_w, rel=1e-12)
 
 
-def test_compiled_and_public_sosfilt_paths_agree(truck, monkeypatch):
-    a = truck["seat"][:30_000]
-    fast = _stream(a, blocks=9)
-    monkeypatch.setattr(streaming, "_KERNEL", None)
-    slow = _stream(a, blocks=9)
-    assert slow.peak_w == fast.peak_w and slow.mtvv == fast.mtvv and slow.a_w == fast.a_w
-    assert slow.band_rms == fast.band_rms
+@pytest.mark.parametrize("weighting", ["Wk", "Wd"])
+def test_streaming_sos_equals_one_sosfilt_call_bit_for_bit(truck, weighting):
+    """The one streaming SOS filter (the comfort streams' and the environment's): any split of the
+    record, short blocks on Python floats, long ones through scipy.signal.sosfilt with zi, and
+    either layout, gives exactly the output of one sosfilt call on the whole record (bit-identical,
+    not only within round-off)."""
+    sos = weighting_sos(weighting, FS)
+    x = np.vstack([truck["seat"][:20_000], truck["frame"][:20_000], 0.5 * truck["seat"][:20_000]])  # (k, n)
+    ref = scipy.signal.sosfilt(sos, x, axis=-1)
+    rng = np.random.default_rng(3)
+    cuts = np.sort(rng.choice(np.arange(1, x.shape[1]), size=800, replace=False))  # blocks of 1 to ~100 samples
+    cuts = np.concatenate((cuts[:3], [cuts[3]] * 2, cuts[4:]))  # an empty block too
+    f = streaming.StreamingSos(sos, 3)
+    y = np.concatenate([f(b) for b in np.split(x, cuts, axis=1)], axis=1)
+    assert np.array_equal(y, ref)
+    g = streaming.StreamingSos(sos, 3, axis=0)  # (n, k) blocks, as the environment feeds them
+    y0 = np.concatenate([g(b) for b in np.split(x.T, cuts, axis=0)], axis=0)
+    assert np.array_equal(y0, ref.T)
+    # the state it carries is sosfilt's own: resuming sosfilt from it continues the record exactly
+    h = streaming.StreamingSos(sos, 3)
+    h(x[:, :5])  # ends on the Python path
+    rest, _ = scipy.signal.sosfilt(sos, x[:, 5:], axis=-1, zi=h.zi)
+    assert np.array_equal(rest, ref[:, 5:])
+    h.reset()
+    assert not h.zi.any() and np.array_equal(h(x[:, :100]), ref[:, :100])
+
+
+def test_streaming_sos_refuses_bad_sections():
+    with pytest.raises(InputError, match="shape"):
+        streaming.StreamingSos(np.ones((2, 5)), 1)
+    with pytest.raises(InputError, match="axis"):
+        streaming.StreamingSos(weighting_sos("Wk", FS), 1, axis=2)
 
 
 def test_multichannel_equals_single_channels(truck):

@@ -1,12 +1,12 @@
-"""The compiled ECU kernel against the Python ECU it transcribes (truckride.control.compiled).
+"""The compiled ECU kernel against the Python ECU (truckride.control.compiled).
 
-Reference: the Python laws, sensor model, projection and damper models themselves — the single
-source of truth.  Every truck law of the registry, both memoryless dampers, three sensor models
-(ideal; noise + a fractional latency; the exact body velocity with latency), 300 periods of random
-signals through two plugins built alike (the actuator force and the delivered damper force).  Tolerance
-1e-9 relative to the delivered force's scale: the kernel
-does the same floating-point operations in the same order, so most laws agree bit for bit; the
-H∞ state update is a matrix product that BLAS sums in another order (measured ≤ 1e-10).
+The laws' arithmetic is shared: both call the registered scalar functions of
+:mod:`truckride.control.kernels` on the rows and state the law packed. The sensor model, the
+projection and the memoryless dampers' inverse are the kernel's own code, doing the Python ECU's
+floating-point operations in the same order. So the two must agree bit for bit: every truck law of
+the registry, both memoryless dampers, three sensor models (ideal; noise + a fractional latency;
+the exact body velocity with latency), 300 periods of random signals through two plugins built alike
+(the actuator force, the delivered damper force and the clip flags all equal).
 """
 
 import numpy as np
@@ -61,10 +61,9 @@ def test_kernel_equals_the_python_ecu(params, law, damper, sensors):
         d_py = py.log["f_delivered"][-1]
         worst = max(worst, float(np.max(np.abs(out["f_out"] - f_py))), float(np.max(np.abs(out["f_del"] - d_py))))
         scale = max(scale, float(np.max(np.abs(d_py))))
-        assert np.array_equal(out["clipped"], np.concatenate([tp.ecu.clipped for _, tp in py.groups])) or \
-            law in ("hinf", "pid-hinf")  # a clip decision may flip on a 1e-12 difference
+        assert np.array_equal(out["clipped"], np.concatenate([tp.ecu.clipped for _, tp in py.groups]))
     assert scale > 0
-    assert worst <= 1e-9 * scale, f"{law}/{damper}/{sensors}: {worst:.3g} N of {scale:.3g} N"
+    assert worst == 0.0, f"{law}/{damper}/{sensors}: {worst:.3g} N of {scale:.3g} N"
 
 
 def test_plugin_step_uses_the_kernel_and_equals_the_python_path(params):

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2] / "truckride"
 
 #: bottom to top; a name is a top-level module or package of ``truckride``
 LAYERS = [
-    {"errors", "_jit", "_lazy", "units", "_validate", "_io", "render", "data", "signals"},
+    {"errors", "_jit", "_lazy", "_memory", "units", "_validate", "_io", "render", "data", "signals"},
     {"flex_chassis", "driver", "damper", "terrain", "comfort"},
     {"params", "seat"},
     {"control"},
@@ -53,8 +53,9 @@ def _imports(path: Path, name: str) -> set[str]:
             else:
                 mod = node.module or ""
             if mod.startswith("truckride"):
-                out.add(mod)
-                out |= {f"{mod}.{a.name}" for a in node.names}
+                # ``from pkg import name``: the module ``pkg.name`` where it is one, else ``pkg``
+                # itself (its __init__ defines or hands on the name); resolved in _graph
+                out |= {f"{mod}:{a.name}" for a in node.names}
     return out
 
 
@@ -64,7 +65,10 @@ def _graph():
     for name, path in files.items():
         targets = set()
         for imp in _imports(path, name):
-            # the most specific module the import names (``from pkg import mod`` names a module)
+            if ":" in imp:
+                mod, attr = imp.split(":")
+                imp = f"{mod}.{attr}" if f"{mod}.{attr}" in files else mod
+            # the most specific module the import names
             while imp and imp not in files:
                 imp = imp.rsplit(".", 1)[0] if "." in imp else ""
             if imp and imp != name:
@@ -138,5 +142,5 @@ def test_the_graph_reader_sees_lazy_and_relative_imports(tmp_path):
     f = pkg / "m.py"
     f.write_text("def g():\n    from truckride.b import x\n\nfrom . import sibling\n", encoding="utf-8")
     got = _imports(f, "truckride.a.m")
-    assert {"truckride.b", "truckride.b.x", "truckride.a", "truckride.a.sibling"} <= got
+    assert {"truckride.b:x", "truckride.a:sibling"} <= got
     assert _cycles({"a": {"b"}, "b": {"a"}, "c": {"a"}}) == [["a", "b"]]

@@ -12,7 +12,7 @@ import pytest
 
 from truckride import env
 from truckride.cli import main
-from truckride.env.policy import FEATURES, LinearPolicy
+from truckride.control.linear_policy import FEATURES, LinearPolicy
 from truckride.params import load_params
 
 PY = sys.executable
@@ -187,8 +187,8 @@ def test_training_fleet_equals_the_loop_on_the_default_truck():
     observation, the plugin after the first step): measured 4.4e-4 relative on this road."""
     from truckride.comfort import weight
     from truckride.env.learn import TRAIN_DEFAULTS, _av_fleet
-    from truckride.env.policy import PolicyPlugin
     from truckride.env.ride import build_road
+    from truckride.truck.semi_active import PolicyPlugin
     from truckride.truck.simulate import TruckSimulation
 
     p = load_params("realistic")

@@ -70,7 +70,7 @@ def test_passive_constant_action_reproduces_passive_run_exactly():
     rec = run_loop(sim)
     assert rows.shape == rec.sensordata.shape
     np.testing.assert_array_equal(rows, rec.sensordata)
-    assert np.ptp(rows[:, sim.acc_adr[0] + 2]) > 0.1  # the road really excites the truck
+    assert np.ptp(rows[:, sim.adr.acc_adr[0] + 2]) > 0.1  # the road really excites the truck
 
 
 def test_reward_is_streamed_iso_weighting():

@@ -7,8 +7,9 @@ import pytest
 
 from truckride import env
 from truckride.cli import main
-from truckride.env.policy import FEATURES, LinearPolicy, policy_plugin
+from truckride.control.linear_policy import FEATURES, LinearPolicy
 from truckride.params import load_params
+from truckride.truck.semi_active import policy_plugin
 
 
 def test_vector_env_equals_single_env_truck_by_truck():

@@ -1,6 +1,6 @@
 """``--engine batch`` against ``--engine serial``: the same store, column by column, bit for bit.
 
-Reference: the serial path (one run, one process: :func:`truckride.experiments.runner.execute`),
+Reference: the serial path (one run, one process: :func:`truckride.experiments.execute.execute`),
 itself tested equal to ``truckride drive --json`` (``test_experiments_drive.py``). The batch engine
 steps the same ``mj_step`` on the same states and controls (``tests/truck/test_truck_engines.py``),
 so every metric must agree exactly (tolerance 0); only ``engine``, ``wall_s``, ``worker`` and

@@ -77,10 +77,10 @@ def test_metrics_follow_their_definitions():
 def test_road_file_factor_runs_the_file(tmp_path):
     """A road file as the road: its content hash is in the spec, the seed drops out, and the run equals
     the class road it was written from (the CSV keeps 9 significant digits: equal within 1e-4)."""
-    from truckride.cli._common import KMH
     from truckride.experiments.drive import make_road
     from truckride.params import load_params
     from truckride.terrain import write_csv
+    from truckride.units import KMH
 
     prof, _ = make_road("C", speed=60 * KMH, duration=2.0, seed=3, params=load_params("realistic"))
     write_csv(prof, tmp_path / "road.csv")

@@ -5,7 +5,7 @@ import json
 import numpy as np
 
 from truckride.cli import main
-from truckride.env.policy import FEATURES, LinearPolicy
+from truckride.control.linear_policy import FEATURES, LinearPolicy
 from truckride.params import load_params
 
 

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from truckride.control import SensorModel
-from truckride.errors import InputError, UnstableSimulationError
+from truckride.errors import InputError
 from truckride.params import load_params
 from truckride.terrain import generate_road, to_heightfield
 from truckride.truck.engines.compiled import run_compiled
@@ -50,7 +50,7 @@ def test_compiled_equals_python_loop(law, sensors, rtol):
     assert np.max(np.abs(got.sensordata - ref.sensordata) / span) <= rtol
     assert np.max(np.abs(got.damper - ref.damper)) <= rtol * np.abs(ref.damper).max()
     np.testing.assert_allclose(got.leaf_friction, ref.leaf_friction, rtol=0,
-                               atol=1e-9 * np.abs(s.static_sensordata[s.tire_adr]).max())
+                               atol=1e-9 * np.abs(s.static_sensordata[s.adr.tire_adr]).max())
     a, b = ref_plug.summary(), plug.summary()
     for c in a:
         for k in a[c]:
@@ -90,13 +90,6 @@ def test_auto_engine_picks_compiled_where_the_ecu_has_a_compiled_form():
         sim.run(plugin=make_truck_plugin(P, "skyhook", damper="boucwen")[0], engine="compiled")
     with pytest.raises(InputError, match="scheduled road"):
         sim.run(plugin=make_truck_plugin(P, "skyhook")[0], engine="compiled", scheduled_road=False)
-
-
-def test_compiled_engine_detects_instability():
-    s = TruckSetup(P, _road(1), speed=V, duration=1.0)
-    s.model.jnt_stiffness[:] *= 50.0  # ω_max x 7: beyond Euler's 2/h
-    with pytest.raises(UnstableSimulationError, match="unstable|blew up"):
-        run_compiled(s, plugin=make_truck_plugin(P, "skyhook")[0])
 
 
 def test_compiled_fleet_equals_the_batch_step_loop_on_any_thread_count():

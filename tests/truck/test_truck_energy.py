@@ -85,7 +85,7 @@ def test_a_dissipative_plugin_dissipates_and_a_pushing_one_is_named(road, realis
     (its delivered force is −(c_s − c) v: no source); beyond c_s the damper pushes and is named."""
     sim = TruckSimulation(realistic, road, speed=V, duration=1.0)
     dampers = [f"damper_{c}" for c in sim.corners]
-    for c, source in ((2000.0, False), (-2000.0, False), (-1.2 * sim.leaf_c, True)):
+    for c, source in ((2000.0, False), (-2000.0, False), (-1.2 * sim.adr.leaf_c, True)):
         e = sim.run(plugin=lambda t, meas, c=c: -c * meas.deflection_rate, engine="python-loop").meta["energy"]
         assert abs(e["balance_error"]) < (3e-3 if source else 1e-3)  # measured 1.2e-3 with the pushing one
         assert "dampers" not in e["dissipated_by_J"] and "tendon_damping" in e["dissipated_by_J"]
@@ -113,7 +113,7 @@ def test_an_undeclared_energy_source_opens_the_balance(road, realistic):
     """A negative damping written into the model after the build (not the declared physics):
     it pumps energy in and the residual says so."""
     sim = TruckSimulation(realistic, road, speed=V, duration=DUR)
-    sim.model.tendon_damping[sim.leaf_ids[0]] = -3000.0  # declared +12 kN s/m
+    sim.model.tendon_damping[sim.adr.leaf_ids[0]] = -3000.0  # declared +12 kN s/m
     e = sim.run(engine="compiled").meta["energy"]
     assert abs(e["balance_error"]) > TOLERANCE, e
     assert not e["closes"]

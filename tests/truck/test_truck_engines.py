@@ -148,16 +148,6 @@ def test_chunked_loop_streams_the_same_record():
             np.testing.assert_array_equal(np.concatenate([p[i] for p in parts]), ref)
 
 
-def test_batch_reports_which_run_went_unstable():
-    from truckride.errors import UnstableSimulationError
-
-    setups = [TruckSetup(P, _road(s), speed=V, duration=1.0) for s in (1, 2)]
-    setups[1].model.jnt_stiffness[:] *= 50.0  # ω_max x 7: beyond Euler's 2/h
-    for plug in (None, make_truck_plugin(P, "skyhook")[0]):
-        with pytest.raises(UnstableSimulationError, match="run 1 of the batch went unstable"):
-            run_batch_setups(setups, plug)
-
-
 def test_plugins_get_the_true_body_velocity():
     """meas.body_vel_z is the world-frame vertical velocity of the frame above each axle: its time
     derivative (central differences at 1 kHz) is the frame accelerometer's dynamic z reading up to

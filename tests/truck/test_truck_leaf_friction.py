@@ -106,7 +106,7 @@ def test_compiled_equals_the_python_loop_bit_for_bit():
     from truckride.truck.semi_active import make_truck_plugin
 
     s = TruckSetup(_fancher(P), _road("C", 2.0), speed=V, duration=1.5)
-    assert s.fric_act.size == 4
+    assert s.adr.fric_act.size == 4
     a, b = run_loop(s), run_compiled(s)
     np.testing.assert_array_equal(a.sensordata, b.sensordata)
     np.testing.assert_array_equal(a.leaf_friction, b.leaf_friction)

@@ -203,7 +203,7 @@ def test_policy_file_is_a_truck_controller(tmp_path):
     """``policy:FILE`` (truckride learn) runs through make_truck_plugin like any law; zero gains are
     the passive damper (F = c_s v), so the seat a_w is within 2 % of the passive truck's (the ideal
     damper's command is held for the control period, the built-in damper is implicit)."""
-    from truckride.env.policy import FEATURES, LinearPolicy
+    from truckride.control.linear_policy import FEATURES, LinearPolicy
     from truckride.terrain import to_heightfield
     from truckride.truck.semi_active import make_truck_plugin
 

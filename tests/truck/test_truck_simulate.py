@@ -40,8 +40,8 @@ def test_plugin_damper_equals_built_in_damping():
     # recorded with the measurement it was computed from (row 0: before the first call)
     np.testing.assert_allclose(s_plug["damper_front_L_force"][1:], -c * s_plug["susp_front_L_vel"][1:], rtol=1e-12)
     ref = TruckSimulation(P, ROAD, speed=60 / 3.6, duration=3.0)
-    ref.model.tendon_damping[ref.leaf_ids] += c
-    ref.leaf_c = ref.model.tendon_damping[ref.leaf_ids].copy()
+    ref.model.tendon_damping[ref.adr.leaf_ids] += c
+    ref.adr.leaf_c = ref.model.tendon_damping[ref.adr.leaf_ids].copy()
     s_ref = ref.run()
     for ch in ("seat_acc_z", "frame_mid_acc_z", "axle_rear_acc_z", "susp_rear_L_defl"):
         a, b = s_plug.after(0.5)[ch], s_ref.after(0.5)[ch]
@@ -58,14 +58,31 @@ def test_unstable_explicit_step_is_refused_before_running():
                         control_period=4e-3)
 
 
-def test_instability_during_the_run_is_detected():
+def test_instability_during_the_run_is_detected_by_every_engine():
     """A model made unstable after set-up (frame hinges 50x stiffer: ω_max x 7, beyond 2/h) blows up
-    in the run and is reported, not returned as numbers."""
-    sim = TruckSimulation(P, ROAD, speed=60 / 3.6, duration=2.0)
-    sim.model.jnt_stiffness[:] *= 50.0
-    for engine in ("python-loop", "compiled"):
-        with pytest.raises(UnstableSimulationError, match="unstable|blew up"):
-            sim.run(engine=engine)
+    in the run and is reported, not returned as numbers — by every engine of the registry, passive
+    and with a compiled plugin, one truck and a fleet (the compiled kernel's test is the same for
+    both: a single truck is a fleet of one)."""
+    from truckride.truck.engines.batch import run_batch_setups
+    from truckride.truck.engines.registry import ENGINES
+    from truckride.truck.semi_active import make_truck_plugin
+
+    open_loop = P.open_loop()
+    for name, eng in ENGINES.items():
+        for plugin in (None, make_truck_plugin(P, "skyhook")[0]):
+            params = P if eng.refusal(TruckSimulation(P, ROAD, speed=60 / 3.6, duration=0.2), plugin) is None \
+                else open_loop
+            sim = TruckSimulation(params, ROAD, speed=60 / 3.6, duration=2.0)
+            if eng.refusal(sim, plugin) is not None:
+                continue  # (rollout takes no plugin)
+            sim.model.jnt_stiffness[:] *= 50.0
+            with pytest.raises(UnstableSimulationError, match="unstable|blew up"):
+                sim.run(plugin=plugin, engine=name)
+    setups = [TruckSimulation(P, ROAD, speed=60 / 3.6, duration=1.0) for _ in range(2)]
+    setups[1].model.jnt_stiffness[:] *= 50.0
+    for plugin in (None, make_truck_plugin(P, "skyhook")[0]):
+        with pytest.raises(UnstableSimulationError, match="run 1 of the batch went unstable"):
+            run_batch_setups(setups, plugin)
 
 
 def test_plugin_that_pumps_energy_is_stopped():

@@ -46,12 +46,12 @@ def _first_energy_sensor(m) -> int:
 def test_flat_road_gives_no_force_and_the_same_truck():
     a = TruckSetup(P, None, speed=V, duration=0.5, options=FX)
     b = TruckSetup(P, None, speed=V, duration=0.5)
-    assert a.fx_act.size == 4 and b.fx_act.size == 0
+    assert a.adr.fx_act.size == 4 and b.adr.fx_act.size == 0
     ra, rb = run_rollout(a, leaf_forces=False), run_rollout(b, leaf_forces=False)
     n0 = _first_energy_sensor(a.model)  # the energy audit's sensors (last) follow the actuators
     assert n0 == _first_energy_sensor(b.model)
     np.testing.assert_array_equal(ra.sensordata[:, :n0], rb.sensordata[:, :n0])
-    np.testing.assert_array_equal(a.data.actuator_force[a.fx_act], 0.0)
+    np.testing.assert_array_equal(a.data.actuator_force[a.adr.fx_act], 0.0)
 
 
 def test_force_is_minus_static_load_times_slope_on_a_sine_road():
@@ -93,10 +93,10 @@ def test_slope_force_acts_through_the_hub_and_the_slip_force_at_the_contact():
     m, d = s.model, s.data
     s.reset()
     w = {a: int(m.joint(f"axle_{a}_windup").dofadr[0]) for a in ("front", "rear")}
-    d.ctrl[s.fx_act] = 1000.0
+    d.ctrl[s.adr.fx_act] = 1000.0
     mujoco.mj_forward(m, d)
     base = d.qfrc_actuator.copy()
-    d.ctrl[s.fx_act] = 0.0
+    d.ctrl[s.adr.fx_act] = 0.0
     mujoco.mj_forward(m, d)
     dq = base - d.qfrc_actuator
     assert abs(dq[w["front"]]) < 1e-6 and abs(dq[w["rear"]]) < 1e-6

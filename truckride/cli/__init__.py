@@ -3,6 +3,11 @@
 Each subcommand lives in its own module of this package (``road``, ``comfort``, ...);
 this module only assembles them and turns :class:`~truckride.errors.TruckrideError`
 into one line on stderr with exit code 2 (no traceback).
+
+Start-up: ``truckride drive ...`` imports only :mod:`truckride.cli.truck` (:data:`COMMANDS` maps a
+command to the module that registers it), and each module imports its heavy dependencies inside
+the function that runs the command; ``truckride --help`` and an unknown command build the parser
+of every module.
 """
 
 from __future__ import annotations
@@ -22,12 +27,24 @@ SUBCOMMAND_MODULES = ["demo", "road", "comfort", "modal", "damper", "quarter_car
                       "validate", "learn", "seat"]
 
 
-def build_parser() -> Parser:
+#: top-level command -> the module of this package that registers it, so that running one command
+#: imports one module (a command missing here still runs: the full parser is built for it)
+COMMANDS = {
+    "demo": "demo", "road": "road", "road-classify": "road", "comfort": "comfort", "modes": "modal",
+    "modal-drive": "modal", "sine-study": "modal", "damper-loop": "damper", "quarter-car": "quarter_car",
+    "rig": "rig", "rig-rsm": "rig", "drive": "truck", "experiment": "experiment", "route": "route",
+    "validate": "validate", "learn": "learn", "seat-test": "seat",
+}
+
+
+def build_parser(modules: list[str] | None = None) -> Parser:
+    """The ``truckride`` parser with the subcommands of ``modules`` (default: every module of
+    :data:`SUBCOMMAND_MODULES`, in their order)."""
     parser = Parser(prog="truckride", description=__doc__.splitlines()[0].strip("`. "))
     parser.add_argument("--version", action="version", version=f"truckride {__version__}")
     sub = parser.add_subparsers(dest="_subcommand", metavar="COMMAND", parser_class=Parser)
     sub.required = True
-    for name in SUBCOMMAND_MODULES:
+    for name in SUBCOMMAND_MODULES if modules is None else modules:
         try:
             mod = importlib.import_module(f"truckride.cli.{name}")
         except ModuleNotFoundError as exc:
@@ -42,8 +59,21 @@ def build_parser() -> Parser:
 _NO_MUJOCO = frozenset({"road", "road-classify", "comfort", "damper-loop", "demo"})
 
 
+def _parser_for(argv: list[str]) -> Parser:
+    """The parser for ``argv``: only the module of its command when :data:`COMMANDS` names one
+    that registers it, else every module (``--help``, ``--version``, a mistyped command)."""
+    module = COMMANDS.get(argv[0]) if argv else None
+    if module is not None:
+        parser = build_parser([module])
+        sub = next(a for a in parser._actions if a.dest == "_subcommand")
+        if argv[0] in sub.choices:
+            return parser
+    return build_parser()
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = _parser_for(argv)
     args = parser.parse_args(argv)
     try:
         check_outputs(args)  # every declared output path, before any work

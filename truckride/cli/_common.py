@@ -24,18 +24,18 @@ import re
 import sys
 from pathlib import Path
 
+from truckride._memory import MAX_BYTES, check_size, memory_limit
 from truckride.errors import InputError
+from truckride.units import KMH  # the CLI is the only place km/h is read or written
 
 __all__ = ["Parser", "add_output_flags", "emit", "kmh", "positive_float", "positive_int", "non_negative_int",
            "check_plot_path", "KMH", "seed", "bounded_float", "bounded_int", "output_file", "output_folder",
            "check_outputs", "check_size", "memory_limit", "progress_enabled", "MAX_BYTES", "vehicle_params",
+           "add_params_flags", "add_set_flag", "set_assignment",
            "quiet_mujoco_log", "MUJOCO_MESSAGES"]
 
-KMH = 1.0 / 3.6  # m/s per km/h: the CLI is the only place km/h exists
 
 
-#: the most memory one command may plan to allocate [bytes] (also at most half the machine's memory)
-MAX_BYTES = 16 * 2**30
 # "-1,2", "-1e-3", "-.5": values, not options (argparse's own pattern knows only "-1" and "-1.5")
 _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?([,;:][-+.\deE]*)*$")
 
@@ -200,34 +200,6 @@ def check_outputs(args) -> None:
         _probe(_existing_base(parent, flag), flag)
 
 
-def memory_limit() -> int:
-    """The most memory one command may plan to allocate [bytes]: MAX_BYTES, at most half the RAM."""
-    try:
-        ram = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
-    except (ValueError, OSError, AttributeError):
-        ram = 2 * MAX_BYTES
-    return int(min(MAX_BYTES, ram // 2))
-
-
-def _size(n: float) -> str:
-    for unit, f in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6)):
-        if n >= f:
-            return f"{n / f:.3g} {unit}"
-    return f"{n / 1e3:.3g} kB"
-
-
-def check_size(what: str, nbytes: float) -> None:
-    """Refuse, before allocating, a run whose arrays need more than :func:`memory_limit`.
-
-    ``what`` names the inputs that set the size (``"--duration 1e+09 s at 1 kHz"``).
-    """
-    lim = memory_limit()
-    if not math.isfinite(nbytes) or nbytes > lim:
-        need = _size(nbytes) if math.isfinite(nbytes) else "unbounded"
-        raise InputError(f"{what} needs about {need} of memory; at most {_size(lim)} is allowed "
-                         "(shorten the run or coarsen the sampling)")
-
-
 def progress_enabled(args) -> bool:
     """Progress bars only on a terminal, never with ``--json``."""
     return sys.stderr.isatty() and not getattr(args, "json", False)
@@ -255,12 +227,58 @@ def _alternatives(items) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " or " + items[-1]
 
 
-def vehicle_params(spec: str):
-    """``--params NAME|FILE`` of a vehicle command; :func:`truckride.params.load_params` refuses a folder, a
-    missing, huge or non-UTF-8 file and a file of another kind (quarter car) in one line."""
-    from truckride.params import load_params
+def set_assignment(text: str) -> tuple[str, object]:
+    """argparse type of ``--set PATH=VALUE``: ``(path, value)`` (:func:`truckride.params.paths.parse_assignment`)."""
+    from truckride.params.paths import parse_assignment
 
-    return load_params(spec)
+    try:
+        return parse_assignment(text)
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(str(exc).removeprefix("--set ")) from None
+
+
+def add_set_flag(p: argparse.ArgumentParser, help: str | None = None) -> None:
+    """Add ``--set PATH=VALUE`` (repeatable, into ``args.set`` as ``(path, value)`` pairs): one
+    parameter of the set by its dotted path (:mod:`truckride.params.paths`)."""
+    p.add_argument("--set", action="append", default=[], type=set_assignment, metavar="PATH=VALUE",
+                   help=help or "change one vehicle parameter by its dotted path, checked as in the TOML file "
+                   "(repeatable; e.g. seat.suspension_k=7500, axles.rear.suspension.damping=31000)")
+
+
+def add_params_flags(p: argparse.ArgumentParser, default: str = "realistic", help: str | None = None) -> None:
+    """Add ``--params NAME|FILE`` (a built-in vehicle set or a TOML file) and ``--set PATH=VALUE``
+    (repeatable), read together by :func:`vehicle_params`."""
+    p.add_argument("--params", default=default, metavar="NAME|FILE",
+                   help=help or f"vehicle parameter set: realistic, thesis or a TOML file (default {default})")
+    add_set_flag(p)
+
+
+def vehicle_params(args, spec: str | None = None):
+    """The vehicle of a command: ``--params NAME|FILE`` loaded, the ``--set PATH=VALUE`` values applied.
+
+    Parameters
+    ----------
+    args : argparse.Namespace or str
+        The parsed arguments (``args.params``, ``args.set`` of :func:`add_params_flags`), or a set's
+        name or file alone (no ``--set``).
+    spec : str or None
+        The set to load instead of ``args.params`` (``route``: the route file's set).
+
+    Raises
+    ------
+    InputError
+        One line: :func:`truckride.params.load_params` refuses an unknown name, a folder, a missing,
+        huge or non-UTF-8 file, a file of another kind (quarter car) and any bad value;
+        :func:`truckride.params.paths.with_values` an unknown path (naming the nearest ones), a
+        path given twice and a value the TOML loader refuses.
+    """
+    from truckride.params import load_params
+    from truckride.params.paths import with_values
+
+    if isinstance(args, str | os.PathLike):
+        return load_params(args)
+    params = load_params(spec if spec is not None else args.params)
+    return with_values(params, getattr(args, "set", None) or [])
 
 
 #: MuJoCo's last warnings of this process (at most 100), kept by :func:`quiet_mujoco_log` instead of

@@ -17,7 +17,15 @@ Every input is checked before the first file is written; a refused run leaves no
 
 from __future__ import annotations
 
-from truckride.cli._common import add_output_flags, bounded_float, emit, kmh, output_folder, seed
+from truckride.cli._common import (
+    add_output_flags,
+    add_params_flags,
+    bounded_float,
+    emit,
+    kmh,
+    output_folder,
+    seed,
+)
 
 __all__ = ["register", "run"]
 
@@ -38,7 +46,7 @@ def register(subparsers) -> None:
     p.add_argument("--length", type=bounded_float("road length", 0.0, MAX_LENGTH, lo_open=True, unit="m"),
                    default=1500.0, help=f"road length [m] (default 1500, at most {MAX_LENGTH:g})")
     p.add_argument("--seed", type=seed, default=1, help="road seed (default 1)")
-    p.add_argument("--params", default="realistic", metavar="NAME|FILE", help="vehicle parameters (default realistic)")
+    add_params_flags(p)  # --params NAME|FILE and --set PATH=VALUE
     add_output_flags(p, plot=False)
     output_folder(p, "out")
     p.set_defaults(func=run)
@@ -67,7 +75,7 @@ def run(args) -> dict:
     from truckride.terrain.plot import plot_psd_classes
 
     road_class = normalize_class(args.road)
-    params = vehicle_params(args.params)
+    params = vehicle_params(args)
     # every check before the first file: a refused run leaves nothing behind
     model = build_pitch_plane(params)
     wheelbase = float(axle_offsets(model)[-1])

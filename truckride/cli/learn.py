@@ -6,7 +6,7 @@ Examples::
     truckride learn --out out/learn --budget 80 --workers 2 --no-compare
     truckride learn --out out/learn --compare-only out/learn/policy.json
 
-Writes ``policy.json`` (plain numbers: :class:`truckride.env.policy.LinearPolicy`), ``history.json``
+Writes ``policy.json`` (plain numbers: :class:`truckride.control.linear_policy.LinearPolicy`), ``history.json``
 (per generation: roads, scores, the CMA-ES mean and step size) and, unless ``--no-compare``,
 ``comparison.json`` (learned vs passive, skyhook, SH-ADD, clipped LQR and the hybrids on held-out
 roads of classes B, C, D at 50 and 80 km/h).
@@ -14,21 +14,21 @@ roads of classes B, C, D at 50 and 80 km/h).
 
 from __future__ import annotations
 
-from truckride.cli._common import emit, positive_int, seed
+from truckride.cli._common import add_params_flags, emit, positive_int, seed
 
 __all__ = ["register", "run"]
 
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("learn", help="learn a semi-active policy (CMA-ES, linear in the ECU sensors)",
-                              description="Train the linear semi-active policy (truckride.env.policy) by CMA-ES on "
+                              description="Train the linear semi-active policy (truckride.control.linear_policy) by CMA-ES on "
                               "random ISO 8608 roads with the batch engine, save it as JSON and compare it with the "
                               "thesis laws on held-out roads.")
     p.add_argument("--out", required=True, metavar="DIR", help="folder for policy.json, history.json, comparison.json")
     p.add_argument("--budget", type=positive_int, default=None,
                    help="candidate evaluations (default 400: 50 generations of 8, each on 2 random roads)")
     p.add_argument("--workers", type=positive_int, default=2, help="threads of the batch engine (default 2)")
-    p.add_argument("--params", default="realistic", help="parameter set: realistic, thesis or a TOML file")
+    add_params_flags(p)  # --params NAME|FILE and --set PATH=VALUE
     p.add_argument("--seed", type=seed, default=1, help="seed of CMA-ES and of the training roads (0 to 2^32 - 1; default 1)")
     p.add_argument("--no-compare", action="store_true", help="skip the held-out comparison")
     p.add_argument("--compare-only", metavar="POLICY.json", help="no training: compare this policy file")
@@ -37,13 +37,13 @@ def register(subparsers) -> None:
 
 
 def run(args) -> dict:
+    from truckride.cli._common import vehicle_params
+    from truckride.control.linear_policy import LinearPolicy
     from truckride.env.learn import TRAIN_DEFAULTS, _check_out, compare, train
-    from truckride.env.policy import LinearPolicy
     from truckride.errors import InputError
-    from truckride.params import load_params
 
     out = _check_out(args.out)  # nothing is created before the first result is written
-    params = load_params(args.params)
+    params = vehicle_params(args)
     quiet = getattr(args, "json", False)
     say = None if quiet else (lambda s: print(s, flush=True))
     result = {}

@@ -13,6 +13,7 @@ import argparse
 
 from truckride.cli._common import (
     add_output_flags,
+    add_params_flags,
     bounded_float,
     check_size,
     emit,
@@ -26,8 +27,7 @@ __all__ = ["register", "run_modes", "run_drive", "run_sine"]
 
 
 def _params_arg(p) -> None:
-    p.add_argument("--params", default="realistic", metavar="NAME|FILE",
-                   help="vehicle parameter set: realistic (default), thesis, or a TOML file")
+    add_params_flags(p, help="vehicle parameter set: realistic (default), thesis, or a TOML file")
 
 
 #: the most flexible frame modes: far above the ISO 2631 band (the 20th free-free mode of a truck frame is > 1 kHz)
@@ -101,7 +101,7 @@ def run_modes(args) -> dict:
     from truckride.flex_chassis import euler_bernoulli_modes, rayleigh_frequencies
     from truckride.modal.pitch_plane import build_pitch_plane, frame_beam, frame_modes
 
-    p = vehicle_params(args.params)
+    p = vehicle_params(args)
     n = args.n
     beam_r = frame_beam(p, rayleigh=True)
     eb = euler_bernoulli_modes(frame_beam(p), n).frequencies[2:] if n else []
@@ -188,7 +188,7 @@ def run_drive(args) -> dict:
     )
     from truckride.terrain import generate_road
 
-    p = vehicle_params(args.params)
+    p = vehicle_params(args)
     model = build_pitch_plane(p, args.n)
     wb = float(axle_offsets(model)[-1])
     duration = (args.length - wb) / args.speed
@@ -261,9 +261,10 @@ def run_drive(args) -> dict:
 
 
 def run_sine(args) -> dict:
+    from truckride.cli._common import vehicle_params
     from truckride.modal.sine_study import OUTPUTS, plot_sine_study, sine_study
 
-    r = sine_study(args.params, amplitude=args.amplitude, omega=args.omega, speed=args.speed, duration=args.duration)
+    r = sine_study(vehicle_params(args), amplitude=args.amplitude, omega=args.omega, speed=args.speed, duration=args.duration)
     if args.plot:
         plot_sine_study(r, args.plot)
     result = {k: r[k] for k in ("inputs", "amplitude", "frf_amplitude", "reduction_percent", "frf_reduction_percent",

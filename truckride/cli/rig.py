@@ -15,8 +15,6 @@ __all__ = ["register", "run", "run_rsm"]
 #: [s] the shortest rig run: a 0.5 s run-in and 0.5 s Welch windows (run-in and window are a third of the run
 #: below 6 s; 12 s, the default, gives 2 s and 4 s)
 MIN_DURATION = 1.5
-#: bytes per rig step and run (state, the recorded channels, the PSD work)
-_BYTES_PER_STEP = 160
 
 
 def register(subparsers) -> None:
@@ -64,6 +62,7 @@ def register(subparsers) -> None:
 def run(args) -> dict:
     from truckride._validate import non_negative
     from truckride.cli._common import check_size, emit, progress_enabled
+    from truckride.rig.model import BYTES_PER_STEP
     from truckride.rig.params import load_rig
     from truckride.rig.study import plot_rig_psd, rig_study
 
@@ -71,7 +70,7 @@ def run(args) -> dict:
         non_negative("damper current", c, "A")
     runs = len(args.frequencies) * len(args.currents)
     check_size(f"{runs} rig runs of --duration {args.duration:g} s at --fs {args.fs:g} Hz",
-               runs * args.duration * args.fs * _BYTES_PER_STEP)
+               runs * args.duration * args.fs * BYTES_PER_STEP)
     from truckride.params import GRAVITY
 
     p = load_rig(args.params)

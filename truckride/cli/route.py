@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from truckride.cli._common import add_output_flags, emit
+from truckride.cli._common import add_output_flags, add_set_flag, emit
 
 __all__ = ["register", "run"]
 
@@ -36,6 +36,7 @@ def register(subparsers) -> None:
     )
     p.add_argument("route", metavar="ROUTE.toml", help="route file: [route] and [[segment]] tables")
     p.add_argument("--out", metavar="DIR", help="write route.json and segments.csv into this folder")
+    add_set_flag(p)  # --set PATH=VALUE on the route's vehicle, every segment
     add_output_flags(p, plot=False)
     p.set_defaults(func=run)
 
@@ -64,13 +65,14 @@ def _write_outputs(result: dict, out: Path) -> list[Path]:
 
 
 def run(args) -> dict:
+    from truckride.cli._common import vehicle_params
     from truckride.errors import InputError
     from truckride.experiments.route import drive_route, load_route
 
     if args.out is not None and Path(args.out).exists() and not Path(args.out).is_dir():
         raise InputError(f"--out {args.out!r} exists and is not a folder")
     route = load_route(args.route)  # every check before the first simulation
-    res = drive_route(route)
+    res = drive_route(route, params=vehicle_params(args, route.params))  # --set on every segment's truck
     result = res.to_dict()
     text = res.summary()
     if args.out:

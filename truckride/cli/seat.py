@@ -9,14 +9,14 @@ Examples::
 
 from __future__ import annotations
 
-__all__ = ["register", "run", "load_seat"]
+__all__ = ["register", "run", "load_seat", "seat_with_set"]
 
 #: bytes per step of the seat test (input, three recorded channels per run, weighting work)
 _BYTES_PER_STEP = 200
 
 
 def register(subparsers) -> None:
-    from truckride.cli._common import add_output_flags, bounded_float, seed
+    from truckride.cli._common import add_output_flags, add_set_flag, bounded_float, seed
 
     p = subparsers.add_parser(
         "seat-test", help="suspension-seat test: standard input class, SEAT value, transmissibility at resonance",
@@ -38,6 +38,8 @@ def register(subparsers) -> None:
     p.add_argument("--scale", type=bounded_float("scale", 0.0, 10.0, lo_open=True), default=1.0,
                    help="factor on the standard input's level, in (0, 10] (default 1)")
     p.add_argument("--no-sweep", action="store_true", help="skip the transmissibility sweep")
+    add_set_flag(p, help="change one key of the --seat file (a truckride.seat.SuspensionSeat field), checked as "
+                 "in that file (repeatable; e.g. spring_rate=7000)")
     add_output_flags(p)
     p.set_defaults(func=run)
 
@@ -61,11 +63,23 @@ def load_seat(spec: str):
     return dataclass_from_dict(SuspensionSeat, data, source=str(path), what="seat file")
 
 
+def seat_with_set(seat, assignments):
+    """``seat`` with ``--set KEY=VALUE`` applied: the keys of a ``--seat`` file (:class:`truckride.seat.SuspensionSeat`
+    fields, ``spring_rate``, ``friction_force`` ...), each value checked as it would be in that file."""
+    from truckride.params.io import dataclass_from_dict
+    from truckride.params.paths import with_values
+    from truckride.seat import SuspensionSeat
+
+    return with_values(seat, assignments, what=f"seat {seat.name!r}",
+                       rebuild=lambda table, source: dataclass_from_dict(SuspensionSeat, table, source=source,
+                                                                         what="seat file"))
+
+
 def run(args) -> dict:
     from truckride.cli._common import check_size, emit
     from truckride.seat import Occupant, plot_seat_test, seat_test, spectral_class
 
-    seat = load_seat(args.seat)
+    seat = seat_with_set(load_seat(args.seat), args.set)
     cls = spectral_class(args.input)
     occupant = Occupant.parse(args.occupant) if args.occupant else None
     fs = 1000.0

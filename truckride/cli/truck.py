@@ -30,6 +30,7 @@ from pathlib import Path
 
 from truckride.cli._common import (
     add_output_flags,
+    add_params_flags,
     bounded_float,
     bounded_int,
     check_size,
@@ -41,20 +42,14 @@ from truckride.cli._common import (
     progress_enabled,
     seed,
 )
+from truckride.truck.drive import BYTES_PER_STEP, MAX_DURATION, MAX_SEGMENTS, MIN_EVALUATED
 
 __all__ = ["register", "run"]
 
-SEAT = {"seat_acc_x": "x", "seat_acc_y": "y", "seat_acc_z": "z"}
 #: drives longer than this [s] stream their metrics (truckride.truck.longdrive): memory flat in the length
 STREAM_ABOVE = 600.0
 #: [m] one period of the periodic road a streamed drive wraps around (Δn = 1/2 km, ~5600 ISO harmonics)
 ROAD_PERIOD = 2000.0
-#: the longest drive accepted [s]: a working day of 10 h (streamed)
-MAX_DURATION = 36000.0
-#: the most frame segments accepted (20 already needs a 0.5 ms step; each segment adds bodies and joints)
-MAX_SEGMENTS = 40
-#: bytes recorded per control period (1 ms) of a drive held in memory: ~150 channels of float64, the video trace
-_BYTES_PER_STEP = 2400
 #: default daily exposure of a drive without obstacles [h] (ISO 2631-5 S_ed): the record repeated all day
 EXPOSURE_HOURS = 8.0
 #: default number of times a day a drive's obstacles are met (ISO 2631-5 S_ed with --event): a day of
@@ -62,8 +57,6 @@ EXPOSURE_HOURS = 8.0
 EVENTS_PER_DAY = 100.0
 #: default run-in [s] (a drive shorter than 4 RUN_IN skips a quarter of its length instead)
 RUN_IN = 2.0
-#: the shortest evaluated span (duration - run-in) [s]: ISO 2631-1 metrics need some seconds of record
-MIN_EVALUATED = 0.2
 SEGMENTS = ("driver_pelvis_acc_z", "driver_torso_acc_z", "driver_head_acc_z", "cab_floor_acc_z",
             "frame_front_acc_z", "frame_mid_acc_z", "frame_rear_acc_z")
 
@@ -102,7 +95,7 @@ def register(subparsers) -> None:
     p.add_argument("--events-per-day", type=bounded_float("events per day", 0.0, 1e5, lo_open=True), default=None,
                    metavar="N", help=f"with --event: how many times a day the driver meets the record's obstacles; "
                    f"the ISO 2631-5 dose counts the evaluated record N times a day (default {EVENTS_PER_DAY:g})")
-    p.add_argument("--params", default="realistic", help="parameter set: realistic, thesis or a TOML file")
+    add_params_flags(p)  # --params NAME|FILE and --set PATH=VALUE
     p.add_argument("--segments", type=bounded_int("the number of frame segments", 1, MAX_SEGMENTS), default=None,
                    help=f"frame segments (default 10, at most {MAX_SEGMENTS}; 1: a rigid frame, the thesis's "
                    "comparison case)")
@@ -160,7 +153,7 @@ def _check_outputs(args):
                          f"[0, {max(args.duration - MIN_EVALUATED, 0):g}] s, got {args.run_in:g} (the evaluated "
                          f"span is at least {MIN_EVALUATED:g} s)")
     if not _streamed(args):
-        check_size(f"--duration {args.duration:g} s (recorded at 1 kHz)", args.duration * 1000 * _BYTES_PER_STEP)
+        check_size(f"--duration {args.duration:g} s (recorded at 1 kHz)", args.duration * 1000 * BYTES_PER_STEP)
 
 
 def _envelope(text):
@@ -240,16 +233,14 @@ def run(args) -> dict:
     from truckride.cli._common import quiet_mujoco_log
 
     quiet_mujoco_log()  # no MUJOCO_LOG.TXT in the user's folder
-    import numpy as np
-
     from truckride.cli._common import vehicle_params
-    from truckride.comfort import evaluate, total_value
     from truckride.comfort.iso2631 import comfort_categories
     from truckride.errors import InputError
     from truckride.terrain import normalize_class
     from truckride.truck.drive import front_axle_stations, run_drive
+    from truckride.truck.metrics import evaluate_drive
 
-    params = vehicle_params(args.params)
+    params = vehicle_params(args)
     plugin, used = _make_plugin(args, params)
     road_class = normalize_class(args.road)
     if events:  # an obstacle behind the start or past the end would silently never be hit
@@ -285,10 +276,8 @@ def run(args) -> dict:
         if new_folder is not None and new_folder.is_dir() and not any(new_folder.iterdir()):
             new_folder.rmdir()
         raise
-    ev = sig.after(args.run_in)
-    seat = {ch: evaluate(ev[ch], ev.fs, axis=ax, location="seat") for ch, ax in SEAT.items()}
-    av = total_value(list(seat.values()))
-    segs = {ch: evaluate(ev[ch], ev.fs, axis="z", location="seat", spectrum=False) for ch in SEGMENTS}
+    judged = evaluate_drive(sig, args.run_in, sim.params)  # the campaigns' judgement too
+    ev, seat, av, segs = judged.ev, judged.seat, judged.a_v, judged.segments
     result = {
         "road": road_class, "seed": args.seed, "speed_kmh": round(args.speed * 3.6, 3), "duration_s": args.duration,
         "run_in_s": args.run_in, "params": sim.params.name,
@@ -298,18 +287,16 @@ def run(args) -> dict:
         "seat_comfort": list(comfort_categories(av)),
         "seat_comfort_basis": "vibration total value a_v (ISO 2631-1 Annex C), as in the text",
         "segments_z_a_w": {ch.replace("_acc_z", ""): r.a_w for ch, r in segs.items()},
-        "tire_force_std_over_mean": {c: float(np.std(ev[f"tire_{c}_force"]) / np.mean(ev[f"tire_{c}_force"]))
-                                     for c in sim.corners},
+        "tire_force_std_over_mean": judged.tire_dlc(sim.corners),
         "tire_model": sim.tire_model,
         "tire_fx": bool(sim.options.tire_fx),
         "timestep": {**sim.timestep_choice.to_dict(), "fallback": fallback},
         "engine": sig.meta["engine"],
     }
-    from truckride.comfort.iso2631_5 import shock_dose
     from truckride.range_checks import truck_range_warnings
 
     daily = _daily_exposure(args, events)
-    dose = shock_dose(ev["seat_acc_x"], ev["seat_acc_y"], ev["seat_acc_z"], ev.fs, **daily)
+    dose = judged.shock_dose(**daily)
     if "repeats" in daily:
         assumption = (f"the {dose.measured_time:.3g} s record with its {len(events)} obstacle"
                       f"{'s' if len(events) > 1 else ''} met {dose.repeats:g} times a day (--events-per-day"
@@ -365,7 +352,7 @@ def run(args) -> dict:
                      f"{100 * energy['balance_error']:+.3f} %)")
     lines += [f"warning: {w}" for w in result["warnings"]]
     if plugin is not None:
-        cres, clines = _controller_section(args, params, sim, plugin, used, seat, segs)
+        cres, clines = _controller_section(args, params, sim, plugin, used, judged)
         result["controller"] = cres
         lines += clines
     files = []
@@ -409,7 +396,7 @@ def _run_streamed(args) -> dict:
     from truckride.truck.simulate import TruckSimulation
 
     quiet_mujoco_log()  # no MUJOCO_LOG.TXT in the user's folder
-    params = vehicle_params(args.params)
+    params = vehicle_params(args)
     plugin, used = _make_plugin(args, params)
     road_class = normalize_class(args.road)
     opts = BuildOptions(**({} if args.segments is None else {"n_segments": args.segments}),
@@ -468,10 +455,10 @@ def _run_streamed(args) -> dict:
     return result
 
 
-def _controller_section(args, params, sim, plugin, used, seat, segs):
+def _controller_section(args, params, sim, plugin, used, judged):
     """The report's controller section (dict, text lines); for --compare-passive the passive truck on
-    the controlled run's road, step and tire model (``sim``)."""
-    from truckride.comfort import evaluate, total_value
+    the controlled run's road, step and tire model (``sim``), judged as the controlled run ``judged``."""
+    from truckride.truck.metrics import evaluate_drive
     from truckride.truck.simulate import TruckSimulation
 
     summ = plugin.summary()
@@ -488,17 +475,14 @@ def _controller_section(args, params, sim, plugin, used, seat, segs):
         lines.append(f"  {c:12s} {100 * v['clipped_share']:6.1f} %   {v['mean_abs_force_N']:11.0f}   "
                      f"{v['peak_abs_force_N']:11.0f}")
     if args.compare_passive:
-        ref = TruckSimulation(params, sim.heightfield, speed=sim.speed, duration=sim.duration, options=sim.options,
-                              tire_model=sim.tire_model, tire_patch=sim.tire_patch).run().after(args.run_in)
-        ref_seat = {ax: evaluate(ref[f"seat_acc_{ax}"], ref.fs, axis=ax, location="seat") for ax in "xyz"}
-        ref_av = total_value(list(ref_seat.values()))
-        av = total_value(list(seat.values()))
-        cmp = {"seat_z_a_w": {"passive": ref_seat["z"].a_w, "controlled": seat["seat_acc_z"].a_w},
-               "seat_total_value": {"passive": ref_av, "controlled": av}}
-        for ch, r in segs.items():
+        ref = evaluate_drive(TruckSimulation(params, sim.heightfield, speed=sim.speed, duration=sim.duration,
+                                             options=sim.options, tire_model=sim.tire_model,
+                                             tire_patch=sim.tire_patch).run(), args.run_in, sim.params, spectrum=False)
+        cmp = {"seat_z_a_w": {"passive": ref.axis("z").a_w, "controlled": judged.axis("z").a_w},
+               "seat_total_value": {"passive": ref.a_v, "controlled": judged.a_v}}
+        for ch, r in judged.segments.items():
             if ch.startswith("frame_"):
-                rp = evaluate(ref[ch], ref.fs, axis="z", location="seat", spectrum=False)
-                cmp[ch.replace("_acc_z", "_z_a_w")] = {"passive": rp.a_w, "controlled": r.a_w}
+                cmp[ch.replace("_acc_z", "_z_a_w")] = {"passive": ref.segments[ch].a_w, "controlled": r.a_w}
         for v in cmp.values():
             v["ratio"] = v["controlled"] / v["passive"]
         res["vs_passive"] = cmp

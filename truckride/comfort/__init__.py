@@ -12,24 +12,26 @@ Modules: ``weighting`` (analogue definitions), ``digital`` (sampled realisation)
 ``report`` (:func:`evaluate`).
 """
 
-from truckride.comfort.digital import check_sampling_rate, min_sampling_rate, weight, weighting_sos
-from truckride.comfort.iso2631 import (
-    comfort_categories,
-    default_weighting,
-    health_caution_zone,
-    multiplying_factor,
-    spectral_aw,
-    vibration_total_value,
-)
-from truckride.comfort.metrics import crest_factor, msdv, mtvv, rms, running_rms, vdv
-from truckride.comfort.octave import (
-    allowed_exposure_time,
-    reduced_comfort_boundary,
-    third_octave_spectrum,
-)
-from truckride.comfort.protocols import absorbed_power, bs6841, vdi2057_k
-from truckride.comfort.report import ComfortReport, evaluate, evaluate_signals, total_value
-from truckride.comfort.weighting import WEIGHTINGS, frequency_response
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy), so a command loads only the
+# evaluation it runs.  Also here: daily exposure (A(8), daily VDV, Directive 2002/44/EC values),
+# streaming evaluation (memory flat in the record's length, the same report type as evaluate()) and
+# ISO 2631-5:2004 shock evaluation (spine response, D_k, S_ed, factor R).
+_EXPORTS = {
+    "digital": ("check_sampling_rate", "min_sampling_rate", "weight", "weighting_sos"),
+    "iso2631": ("comfort_categories", "default_weighting", "health_caution_zone", "multiplying_factor",
+                "spectral_aw", "vibration_total_value"),
+    "metrics": ("crest_factor", "msdv", "mtvv", "rms", "running_rms", "vdv"),
+    "octave": ("allowed_exposure_time", "reduced_comfort_boundary", "third_octave_spectrum"),
+    "protocols": ("absorbed_power", "bs6841", "vdi2057_k"),
+    "report": ("ComfortReport", "evaluate", "evaluate_signals", "total_value"),
+    "weighting": ("WEIGHTINGS", "frequency_response"),
+    "exposure": ("A8_ACTION", "A8_LIMIT", "VDV_ACTION", "VDV_LIMIT", "DailyExposure", "PartialExposure",
+                 "a8", "daily_exposure", "daily_vdv"),
+    "streaming": ("StreamedComfortReport", "StreamingComfort", "ThirdOctaveBank", "evaluate_stream"),
+    "iso2631_5": ("ShockDose", "shock_dose", "spine_response"),
+}
 
 __all__ = [
     "WEIGHTINGS",
@@ -60,35 +62,10 @@ __all__ = [
     "evaluate",
     "evaluate_signals",
     "total_value",
+    "A8_ACTION", "A8_LIMIT", "VDV_ACTION", "VDV_LIMIT", "DailyExposure", "PartialExposure", "a8",
+    "daily_exposure", "daily_vdv",
+    "StreamingComfort", "StreamedComfortReport", "ThirdOctaveBank", "evaluate_stream",
+    "ShockDose", "shock_dose", "spine_response",
 ]
 
-# Daily exposure (A(8), daily VDV, Directive 2002/44/EC values): truckride.comfort.exposure.
-from truckride.comfort.exposure import (  # noqa: E402
-    A8_ACTION,
-    A8_LIMIT,
-    VDV_ACTION,
-    VDV_LIMIT,
-    DailyExposure,
-    PartialExposure,
-    a8,
-    daily_exposure,
-    daily_vdv,
-)
-
-__all__ += ["A8_ACTION", "A8_LIMIT", "VDV_ACTION", "VDV_LIMIT", "DailyExposure", "PartialExposure", "a8",
-            "daily_exposure", "daily_vdv"]
-
-# Streaming evaluation (memory flat in the record's length): same report type as evaluate().
-from truckride.comfort.streaming import (  # noqa: E402
-    StreamedComfortReport,
-    StreamingComfort,
-    ThirdOctaveBank,
-    evaluate_stream,
-)
-
-__all__ += ["StreamingComfort", "StreamedComfortReport", "ThirdOctaveBank", "evaluate_stream"]
-
-# ISO 2631-5:2004 shock evaluation (spine response, D_k, S_ed, factor R).
-from truckride.comfort.iso2631_5 import ShockDose, shock_dose, spine_response  # noqa: E402
-
-__all__ += ["ShockDose", "shock_dose", "spine_response"]
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -39,7 +39,6 @@ import math
 
 import numpy as np
 import scipy.fft
-import scipy.signal
 
 from truckride._validate import choice, finite_array, positive
 from truckride.comfort.weighting import (
@@ -93,19 +92,21 @@ def weighting_sos(weighting: str | WeightingParams, fs: float) -> np.ndarray:
     ndarray, shape (n_sections, 6)
         For :func:`scipy.signal.sosfilt`.
     """
+    from scipy import signal  # here, not at import: the FFT weighting needs none
+
     fs = check_sampling_rate(fs, weighting)
     secs, k, warp = analog_sections(weighting)
     sos = []
     for (b, a), fw in zip(secs, warp, strict=True):
-        z, p, g = scipy.signal.tf2zpk(b, a)
+        z, p, g = signal.tf2zpk(b, a)
         # pre-warp: scale the s-plane so that 2πfw maps exactly onto digital fw
         wa = 2 * math.pi * fw
         wd = 2 * fs * math.tan(math.pi * fw / fs)
         scale = wd / wa
         z, p = z * scale, p * scale
         g = g * scale ** (len(p) - len(z))
-        zd, pd, gd = scipy.signal.bilinear_zpk(z, p, g, fs)
-        sos.append(scipy.signal.zpk2sos(zd, pd, gd))  # gd carries the stage's own gain
+        zd, pd, gd = signal.bilinear_zpk(z, p, g, fs)
+        sos.append(signal.zpk2sos(zd, pd, gd))  # gd carries the stage's own gain
     out = np.vstack(sos)
     out[0, :3] *= k
     return out
@@ -141,7 +142,9 @@ def weight(a, fs: float, weighting: str | WeightingParams = "Wk", *, method: str
     fs = check_sampling_rate(fs, p)
     choice("weighting method", method, ("fft", "iir"))
     if method == "iir":
-        return scipy.signal.sosfilt(weighting_sos(p, fs), a)
+        from scipy import signal
+
+        return signal.sosfilt(weighting_sos(p, fs), a)
     n = a.size
     pad = int(math.ceil(_PAD_TIME_CONSTANTS * p.slowest_time_constant * fs))
     nfft = scipy.fft.next_fast_len(n + pad, real=True)

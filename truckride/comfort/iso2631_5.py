@@ -89,7 +89,6 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
-import scipy.signal
 
 from truckride._validate import finite_array, positive
 from truckride.errors import InputError
@@ -241,12 +240,14 @@ def _resample(a: np.ndarray, fs: float) -> np.ndarray:
     """Resample to 160 Hz with an anti-aliasing polyphase FIR (zero phase, so peaks keep their time)."""
     if fs == FS_MODEL:
         return a
+    from scipy import signal  # here, not at import: scipy.signal alone costs ~1 s to import
+
     frac = Fraction(FS_MODEL / fs).limit_denominator(10000)
     if abs(fs * frac.numerator / frac.denominator - FS_MODEL) <= 1e-9 * FS_MODEL:
-        return scipy.signal.resample_poly(a, frac.numerator, frac.denominator)
+        return signal.resample_poly(a, frac.numerator, frac.denominator)
     # Irrational ratio: low-pass below the new Nyquist (zero phase), then interpolate.
-    sos = scipy.signal.butter(8, 0.45 * FS_MODEL, fs=fs, output="sos")
-    af = scipy.signal.sosfiltfilt(sos, a)
+    sos = signal.butter(8, 0.45 * FS_MODEL, fs=fs, output="sos")
+    af = signal.sosfiltfilt(sos, a)
     t = np.arange(a.size) / fs
     tn = np.arange(int(math.floor(t[-1] * FS_MODEL)) + 1) / FS_MODEL
     return np.interp(tn, t, af)
@@ -324,7 +325,9 @@ def spine_response(a, fs: float, axis: str) -> np.ndarray:
     a160 = _resample(a, fs)
     if axis == "z":
         return _z_network(a160)
-    return scipy.signal.lfilter(XY_B, XY_A, a160)
+    from scipy import signal
+
+    return signal.lfilter(XY_B, XY_A, a160)
 
 
 def xy_frequency_response(f) -> tuple[np.ndarray, np.ndarray]:
@@ -341,8 +344,10 @@ def xy_frequency_response(f) -> tuple[np.ndarray, np.ndarray]:
         H(e^{jωT}) of :data:`XY_B`/:data:`XY_A` and (2ζω_n s + ω_n²)/(s² + 2ζω_n s + ω_n²) at
         s = j2πf with f_n = 2.125 Hz, ζ = 0.22.
     """
+    from scipy import signal
+
     f = np.asarray(f, dtype=float)
-    _, hd = scipy.signal.freqz(XY_B, XY_A, worN=f, fs=FS_MODEL)
+    _, hd = signal.freqz(XY_B, XY_A, worN=f, fs=FS_MODEL)
     wn = 2 * math.pi * XY_FN
     s = 2j * math.pi * f
     hs = (2 * XY_ZETA * wn * s + wn**2) / (s**2 + 2 * XY_ZETA * wn * s + wn**2)

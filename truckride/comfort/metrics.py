@@ -23,7 +23,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import scipy.signal
 
 from truckride._validate import choice, finite_array, positive
 
@@ -81,8 +80,10 @@ def running_rms(a, fs: float, tau: float = 1.0, *, method: str = "exponential") 
     choice("running r.m.s. method", method, ("exponential", "linear"))
     a2 = a * a
     if method == "exponential":
+        from scipy import signal  # here, not at import: scipy.signal alone costs ~1 s to import
+
         decay = math.exp(-1.0 / (fs * tau))
-        ms = scipy.signal.lfilter([1.0 - decay], [1.0, -decay], a2)
+        ms = signal.lfilter([1.0 - decay], [1.0, -decay], a2)
     else:
         w = max(1, int(round(tau * fs)))
         c = np.concatenate(([0.0], np.cumsum(a2)))

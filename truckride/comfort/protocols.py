@@ -52,7 +52,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.fft
-import scipy.signal
 
 from truckride._validate import choice, finite_array, positive
 from truckride.comfort.digital import weight
@@ -199,8 +198,10 @@ def absorbed_power_time(a, fs: float, model="pradko") -> float:
         spec = scipy.fft.rfft(a, nfft) * _pradko_h(np.arange(nfft // 2 + 1) * fs / nfft)
         y = scipy.fft.irfft(spec, nfft)[:n]
         return float(np.mean(y * y))
-    b, den = scipy.signal.bilinear([-model.m2, 0.0], [model.m2, model.c2, model.k2], fs)
-    v = scipy.signal.lfilter(b, den, a)
+    from scipy import signal  # here, not at import: scipy.signal alone costs ~1 s to import
+
+    b, den = signal.bilinear([-model.m2, 0.0], [model.m2, model.c2, model.k2], fs)
+    v = signal.lfilter(b, den, a)
     return float(model.c2 * np.mean(v * v))
 
 

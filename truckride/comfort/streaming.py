@@ -13,8 +13,8 @@ Data path per block (``n`` samples × ``k`` channels, acceleration [m/s²], rota
 * frequency weighting (ISO 2631-1 6.4, Annex A) by the pre-warped bilinear second-order
   sections of :func:`~truckride.comfort.weighting_sos` (``method="iir"`` of
   :func:`~truckride.comfort.weight`), with the :func:`scipy.signal.sosfilt` state ``zi``
-  carried from block to block. ``sosfilt`` runs sample by sample, so any split of the record
-  gives the bit-identical weighted signal (tested);
+  carried from block to block (:class:`StreamingSos`). ``sosfilt`` runs sample by sample, so any
+  split of the record gives the bit-identical weighted signal (tested);
 * accumulators after a run-in ``run_in`` [s] (the filters run through it, the sums do not,
   so a start-up transient of model or filters is left out): Σa², Σa_w², Σa_w⁴ (compensated,
   Neumaier), max|a_w|; the exponential running mean square
@@ -92,7 +92,7 @@ from truckride.comfort.report import ComfortReport
 from truckride.comfort.weighting import weighting_params
 from truckride.errors import InputError
 
-__all__ = ["StreamingComfort", "StreamedComfortReport", "ThirdOctaveBank", "evaluate_stream"]
+__all__ = ["StreamingComfort", "StreamedComfortReport", "ThirdOctaveBank", "StreamingSos", "evaluate_stream"]
 
 # Multirate bank: a band runs at the lowest stage rate fs/2^j that is >= _RATE_PER_EDGE times
 # its upper edge (edge at <= 0.4 of that stage's Nyquist, where the bilinear design is close to
@@ -133,53 +133,84 @@ class _Sum:
         return self.s + self.c
 
 
-def _kernel_or_none():
-    """SciPy's compiled SOS loop, if present and bit-identical to :func:`scipy.signal.sosfilt`.
+class StreamingSos:
+    """A cascade of second-order sections fed a block at a time, its state carried.
 
-    Why: the public ``sosfilt`` spends ≈ 50 µs per call validating and re-laying out its
-    arguments (SciPy 1.17), against ≈ 2 µs for the loop itself; a block passes through
-    ≈ 35 filters, so the public path would cost ≈ 1.7 ms per block whatever its length. The
-    private kernel is checked here against the public function and dropped for it if it is
-    missing or differs (same results, only slower).
-    """
-    try:
-        from scipy.signal._sosfilt import _sosfilt
-    except ImportError:  # pragma: no cover - depends on the SciPy build
-        return None
-    sos = scipy.signal.butter(2, 0.1, output="sos")
-    x = np.random.default_rng(0).standard_normal((2, 64))
-    try:
-        y, zi = x.copy(), np.zeros((2, sos.shape[0], 2))
-        _sosfilt(sos, y, zi)
-        ok = np.array_equal(y, scipy.signal.sosfilt(sos, x, axis=-1))
-    except Exception:  # pragma: no cover - a changed private signature
-        return None
-    return _sosfilt if ok else None
+    The filter is :func:`scipy.signal.sosfilt` with its state ``zi`` carried from block to
+    block, so any split of a record gives the bit-identical output of one call on the whole.
+    ``sosfilt`` costs tens of µs a call whatever the block (it validates and re-lays out its
+    arguments); blocks of at most :attr:`SHORT` samples (an agent stepping at 1 kHz feeds one)
+    run instead on Python floats in the operation order of SciPy's loop
+    (``y = b0 x + z0; z0 = b1 x - a1 y + z1; z1 = b2 x - a2 y``), equal to ``sosfilt`` bit for bit
+    (``tests/comfort/test_comfort_streaming.py``).
 
-
-_KERNEL = _kernel_or_none()
-
-
-class _Sos:
-    """A cascade of second-order sections run along axis 1 of (k, n) blocks, state carried.
-
-    The state ``zi`` has the compiled loop's layout (k, sections, 2).
+    Parameters
+    ----------
+    sos : array_like, shape (n_sections, 6)
+        Second-order sections (``a0 = 1``), as :func:`scipy.signal.sosfilt` takes them.
+    n_channels : int
+        Channels filtered side by side, each with its own state.
+    axis : {-1, 0}
+        The time axis of a block: -1, blocks of shape (n_channels, n_samples); 0, (n_samples, n_channels).
     """
 
-    __slots__ = ("sos", "zi")
+    #: blocks up to this many samples run on Python floats
+    SHORT = 8
 
-    def __init__(self, sos: np.ndarray, k: int):
+    def __init__(self, sos, n_channels: int, *, axis: int = -1):
         self.sos = np.ascontiguousarray(sos, dtype=float)
-        self.zi = np.zeros((k, self.sos.shape[0], 2))
+        if self.sos.ndim != 2 or self.sos.shape[1] != 6:
+            raise InputError(f"sos must have shape (n_sections, 6), got {self.sos.shape}")
+        if axis not in (0, -1, 1):
+            raise InputError(f"axis must be 0 (samples, channels) or -1 (channels, samples), got {axis!r}")
+        self.axis = 0 if axis == 0 else -1
+        self.n = int(n_channels)
+        self._c = [tuple(float(v) for v in row[[0, 1, 2, 4, 5]]) for row in self.sos]
+        self.reset()
 
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        if _KERNEL is not None:
-            y = np.array(x, dtype=float, order="C")  # the loop works in place
-            _KERNEL(self.sos, y, self.zi)
+    def reset(self) -> None:
+        """Zero state (a filter switched on at rest)."""
+        m = self.sos.shape[0]
+        self._zi = np.zeros((m, 2, self.n) if self.axis == 0 else (m, self.n, 2))  # sosfilt's layout
+        self._z = [[[0.0, 0.0] for _ in self._c] for _ in range(self.n)]  # per channel, per section
+        self._in_py = True
+
+    @property
+    def zi(self) -> np.ndarray:
+        """The state now, in :func:`scipy.signal.sosfilt`'s layout for :attr:`axis` (a copy)."""
+        return self._state_array().copy()
+
+    def _state_array(self) -> np.ndarray:
+        if self._in_py:
+            z = np.array(self._z, dtype=float).reshape(self.n, len(self._c), 2)  # (channel, section, 2)
+            self._zi = z.transpose(1, 2, 0).copy() if self.axis == 0 else z.transpose(1, 0, 2).copy()
+            self._in_py = False
+        return self._zi
+
+    def __call__(self, x) -> np.ndarray:
+        """Filter a block (shape by :attr:`axis`); returns a new array of the same shape."""
+        x = np.asarray(x, dtype=float)
+        n = x.shape[self.axis]
+        if n > self.SHORT:
+            y, self._zi = scipy.signal.sosfilt(self.sos, x, axis=self.axis, zi=self._state_array())
             return y
-        y, zi = scipy.signal.sosfilt(self.sos, x, axis=-1, zi=self.zi.transpose(1, 0, 2))
-        self.zi = np.ascontiguousarray(zi.transpose(1, 0, 2))
-        return y
+        if not self._in_py:
+            zi = self._zi if self.axis == -1 else self._zi.transpose(0, 2, 1)  # (section, channel, 2)
+            self._z = [[[float(zi[i, ch, 0]), float(zi[i, ch, 1])] for i in range(len(self._c))]
+                       for ch in range(self.n)]
+            self._in_py = True
+        xt = x if self.axis == 0 else x.T  # (samples, channels)
+        out = np.empty(xt.shape)
+        for j, row in enumerate(xt.tolist()):
+            for ch in range(self.n):
+                v = row[ch]
+                for (b0, b1, b2, a1, a2), z in zip(self._c, self._z[ch], strict=True):
+                    y = b0 * v + z[0]
+                    z[0] = b1 * v - a1 * y + z[1]
+                    z[1] = b2 * v - a2 * y
+                    v = y
+                out[j, ch] = v
+        return out if self.axis == 0 else out.T.copy()
 
 
 def _spectrum_fmax(fs: float) -> float:
@@ -245,13 +276,13 @@ class ThirdOctaveBank:
         # stage of each band: largest j with fs/2^j >= 5·f_upper (0 if even fs is below that)
         stage = np.maximum(0, np.floor(np.log2(self.fs / (_RATE_PER_EDGE * hi)))).astype(int)
         self.n_stages = int(stage.max()) + 1
-        self._bands = [[] for _ in range(self.n_stages)]  # per stage: (band index, _Sos)
+        self._bands = [[] for _ in range(self.n_stages)]  # per stage: (band index, StreamingSos)
         for b, (j, f_lo, f_hi) in enumerate(zip(stage, lo, hi, strict=True)):
             rate = self.fs / 2**j
             sos = scipy.signal.butter(_BAND_ORDER, [f_lo, f_hi], btype="bandpass", fs=rate, output="sos")
-            self._bands[j].append((b, _Sos(sos, self.k)))
+            self._bands[j].append((b, StreamingSos(sos, self.k)))
         aa = scipy.signal.butter(_AA_ORDER, _AA_CUTOFF, output="sos")  # same normalised design at every stage
-        self._aa = [_Sos(aa, self.k) for _ in range(self.n_stages - 1)]
+        self._aa = [StreamingSos(aa, self.k) for _ in range(self.n_stages - 1)]
         self._count = [0] * self.n_stages  # samples seen at each stage's rate
         self._stage = stage
         self._sum = _Sum((self.band_numbers.size, self.k))
@@ -438,18 +469,18 @@ class StreamingComfort:
             for w in (names[c], self._bs[c]):
                 if w is not None and c not in need.setdefault(w, []):
                     need[w].append(c)
-        self._filters = {w: (np.array(cols), _Sos(weighting_sos(w, self.fs), len(cols))) for w, cols in need.items()}
+        self._filters = {w: (np.array(cols), StreamingSos(weighting_sos(w, self.fs), len(cols))) for w, cols in need.items()}
         self._iso_src = [(names[c], need[names[c]].index(c)) for c in range(k)]
         self._bs_cols = [c for c in range(k) if self._bs[c] is not None]
         self._bs_src = [(self._bs[c], need[self._bs[c]].index(c)) for c in self._bs_cols]
         self._ap_cols = [c for c in self._bs_cols if axes[c] == "z"]
-        self._ap = _Sos(_pradko_sos(self.fs), len(self._ap_cols)) if self._ap_cols else None
+        self._ap = StreamingSos(_pradko_sos(self.fs), len(self._ap_cols)) if self._ap_cols else None
 
         # accumulators (after the run-in): rows Σa², Σa_w², Σa_w⁴ per channel
         self._sums = _Sum((3, k))
         self._peak = np.zeros(k)
         d = math.exp(-1.0 / (self.fs * self.tau))
-        self._exp = _Sos(np.array([[1.0 - d, 0.0, 0.0, 1.0, -d, 0.0]]), k)
+        self._exp = StreamingSos(np.array([[1.0 - d, 0.0, 0.0, 1.0, -d, 0.0]]), k)
         self._max_exp = np.zeros(k)
         self._w = max(1, int(round(self.tau * self.fs)))  # as metrics.running_rms(method="linear")
         self._tail = np.zeros((k, self._w - 1))  # last w-1 squared samples (zeros: empty meter)

@@ -18,47 +18,29 @@ Data path per control instant (1 kHz default, zero-order hold between)::
 
 Conventions (extension, tension) are in :mod:`truckride.control.base`.
 
-Cost: for the few corners of a vehicle (<= 16) the ECU runs the envelope, the projection and the
-inverse damper model on Python floats (:mod:`truckride.damper.base`, "Small-vector fast path"),
-bit-identical to the array path and several times cheaper; ``benchmarks/bench_control.py`` prints
-both (:func:`truckride.damper.array_paths` selects the array path).
+Each law's arithmetic is one scalar function (:mod:`truckride.control.kernels`, numba-compiled),
+which both the law's ``force`` (every corner in one compiled loop) and the compiled ECU kernel
+(:mod:`truckride.control.compiled`) call. For the few corners of a vehicle (<= 16) the ECU runs the
+envelope, the projection and the inverse damper model on Python floats (:mod:`truckride.damper.base`,
+"Few dampers: float loops"), bit-identical to NumPy and several times cheaper.
 """
 
-from truckride.control.base import Controller, Measured
-from truckride.control.constraint import semi_active_clip
-from truckride.control.ecu import ECU, TruckPlugin, cosim_commands
-from truckride.control.laws import (
-    BakarModifiedSkyhook,
-    BalanceContinuous,
-    BalanceOnOff,
-    GroundhookContinuous,
-    GroundhookOnOff,
-    Hybrid,
-    KashemAdaptiveSkyhook,
-    Passive,
-    SkyhookADD,
-    SkyhookContinuous,
-    SkyhookOnOff,
-    StreckerModifiedGroundhook,
-)
-from truckride.control.registry import (
-    CONTROLLERS,
-    THESIS_CONTROLLERS,
-    controller_names,
-    get_controller,
-)
-from truckride.control.robust import (
-    PID,
-    ClippedLQR,
-    Hinf,
-    HinfWeights,
-    PIDDoubleHinf,
-    PIDHinf,
-    design_hinf,
-    lqr_gain,
-    quarter_car_hinf_plant,
-)
-from truckride.control.sensors import SensorModel
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): scipy and python-control load
+# with the law that uses them
+_EXPORTS = {
+    "base": ("Controller", "Measured"),
+    "constraint": ("semi_active_clip",),
+    "ecu": ("ECU", "TruckPlugin", "cosim_commands"),
+    "laws": ("BakarModifiedSkyhook", "BalanceContinuous", "BalanceOnOff", "GroundhookContinuous",
+             "GroundhookOnOff", "Hybrid", "KashemAdaptiveSkyhook", "Passive", "SkyhookADD",
+             "SkyhookContinuous", "SkyhookOnOff", "StreckerModifiedGroundhook"),
+    "registry": ("CONTROLLERS", "THESIS_CONTROLLERS", "controller_names", "get_controller"),
+    "robust": ("PID", "ClippedLQR", "Hinf", "HinfWeights", "PIDDoubleHinf", "PIDHinf", "design_hinf",
+               "lqr_gain", "quarter_car_hinf_plant"),
+    "sensors": ("SensorModel",),
+}
 
 __all__ = [
     "Controller", "Measured", "semi_active_clip", "ECU", "TruckPlugin", "cosim_commands", "SensorModel",
@@ -68,3 +50,5 @@ __all__ = [
     "lqr_gain", "quarter_car_hinf_plant", "CONTROLLERS", "THESIS_CONTROLLERS", "controller_names",
     "get_controller",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

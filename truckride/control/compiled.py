@@ -8,49 +8,39 @@ corner in one `numba <https://numba.pydata.org>`_ function (:func:`ecu_period`),
 compiled engine (:mod:`truckride.truck.engines.compiled`) calls inside its own stepping loop and
 the plugin calls once per period on the other engines.
 
-The Python laws stay the single source of truth: every kernel branch below is a transcription
-of one law's ``force`` (same operations, same order), and ``tests/control/test_control_compiled.py``
-runs every law of the registry through both, on random signals and in truck drives, requiring
-agreement to 1e-9 relative (matrix products may sum in another order; the rest is bit for bit).
-Whatever is not transcribed (the MR models' internal state, a learned policy, a law added to the
-registry later) is refused by :func:`pack_plugin` with the reason, and the engines then keep the
-Python path — never a silent approximation.
+The laws are not transcribed: the kernel calls the very functions the Python laws evaluate
+(:mod:`truckride.control.kernels`, one scalar function per law, dispatched by kind), on the very
+parameter rows and state the law packed for itself (:meth:`~truckride.control.kernels.KernelLaw._pack`).
+``tests/control/test_control_compiled.py`` runs every law of the registry through the kernel and
+through the Python ECU on random signals and requires equal forces bit for bit. Whatever has no
+registered function (the MR models' internal state, a learned policy) is refused by
+:func:`pack_plugin` with the reason, and the engines then keep the Python path — never a silent
+approximation.
 
 Sensor noise is drawn in Python from each axle ECU's own generator, a block of periods at a time
 (:meth:`CompiledECU.draw_noise`): one ``standard_normal((K, 4, n))`` call gives the same numbers
 as ``K`` calls of ``(4, n)``, so the noise equals the Python ECU's draw for draw.
 
-Law kinds (``KIND``) and their parameter rows ``P`` (per term; ``S``: state per term and corner):
-
-=====================  ==========================================================
-passive                c
-on-off (sky, gnd, bal, strecker)   c_min, c_max
-skyhook / groundhook / balance      c_sky / −c_gnd / −k_s (the factor of the law)
-bakar                  c_ms, α, 1 − α
-kashem                 c_smooth, c_rough, v_smooth, v_rough, k  (S: mean square)
-hybrid                 sh, sl, gh, gl, bh, bl, has_balance
-sh-add                 α², c_min, c_max
-pid                    kp, ki, kd, p, q, da, db  (S: y, prev, d, e_prev, started)
-hinf                   c0, order, Cd, Dd, Adᵀ, Bdᵀ  (S: x)
-lqr                    K0..K3, k_s, m_u, k_t
-=====================  ==========================================================
-
-A composite law (PID-H∞, PID-double-H∞) is a weighted sum of terms, evaluated in the Python
-order ``w0 f0 + w1 f1 + w2 f2``.
+Law kinds (``KIND``), their parameter rows ``P`` and state ``S``: the registry table of
+:mod:`truckride.control.kernels`. A composite law (PID-H∞, PID-double-H∞) is a weighted sum of
+terms, evaluated in the order ``w0 f0 + w1 f1 + w2 f2``.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["available", "CompiledECU", "pack_plugin", "empty_ecu", "ecu_period", "NotCompilable", "KIND"]
+from truckride.control.kernels import KIND, KernelLaw, jit_all
+from truckride.errors import InputError
 
-KIND = {"passive": 0, "sky-onoff": 1, "gnd-onoff": 2, "bal-onoff": 3, "strecker": 4, "skyhook": 5,
-        "groundhook": 6, "balance": 7, "bakar": 8, "kashem": 9, "hybrid": 10, "sh-add": 11, "pid": 12,
-        "hinf": 13, "lqr": 14}
+# the registered laws' compiled functions (the kernel below calls them; law_force re-exported)
+_K = jit_all()
+corner_force, law_force, memoryless_command = _K.corner_force, _K.law_force, _K.memoryless_command
+
+__all__ = ["available", "CompiledECU", "pack_plugin", "empty_ecu", "ecu_period", "NotCompilable", "KIND", "law_force"]
+
 _DAMPER = {"IdealVariableDamper": 0, "OnOffDamper": 1}
 
 
@@ -156,61 +146,25 @@ def empty_ecu(nc: int) -> CompiledECU:
                        vbuf=np.zeros((2, nc)), head=np.zeros(1, np.int64), groups=[], nc=nc)
 
 
-def _law_terms(law, n: int, dt: float):
-    """[(kind, weight, params list, state rows per corner, initial state (n, ns))] of a reset law."""
-    from truckride.control import laws, robust
-
-    t = type(law)
-    if t is laws.Passive:
-        return [("passive", 1.0, [law.c], np.zeros((n, 0)))]
-    onoff = {laws.SkyhookOnOff: "sky-onoff", laws.GroundhookOnOff: "gnd-onoff", laws.BalanceOnOff: "bal-onoff",
-             laws.StreckerModifiedGroundhook: "strecker"}
-    if t in onoff:
-        return [(onoff[t], 1.0, [law.c_min, law.c_max], np.zeros((n, 0)))]
-    if t is laws.SkyhookContinuous:
-        return [("skyhook", 1.0, [law.c_sky], np.zeros((n, 0)))]
-    if t is laws.GroundhookContinuous:
-        return [("groundhook", 1.0, [-law.c_gnd], np.zeros((n, 0)))]
-    if t is laws.BalanceContinuous:
-        return [("balance", 1.0, [-law.k_s], np.zeros((n, 0)))]
-    if t is laws.BakarModifiedSkyhook:
-        return [("bakar", 1.0, [law.c_ms, law.alpha, 1 - law.alpha], np.zeros((n, 0)))]
-    if t is laws.KashemAdaptiveSkyhook:
-        return [("kashem", 1.0, [law.c_sky_smooth, law.c_sky_rough, law.v_smooth, law.v_rough, law._k],
-                 np.array(law._ms, dtype=float).reshape(n, 1))]
-    if t is laws.Hybrid:
-        c_hi, c_lo = law.c_max, law.c_min
-        return [("hybrid", 1.0, [law.sky * c_hi, law.sky * c_lo, law.gnd * c_hi, law.gnd * c_lo,
-                                 law.bal * c_hi, law.bal * c_lo, 1.0 if law.bal else 0.0], np.zeros((n, 0)))]
-    if t is laws.SkyhookADD:
-        return [("sh-add", 1.0, [law._alpha2, law.c_min, law.c_max], np.zeros((n, 0)))]
-    if t is robust.PID:
-        if law._e_prev is not None:
+def _law_terms(law, n: int):
+    """[(kind id, weight, parameter row, initial state (n, ns))] of a reset law's terms: its own
+    :class:`~truckride.control.kernels.LawPack`, the rows and state its ``force`` uses."""
+    if not isinstance(law, KernelLaw):
+        raise NotCompilable(f"law {getattr(law, 'name', type(law).__name__)!r} has no compiled form")
+    try:
+        pk = law._pack(n)
+    except InputError as exc:
+        raise NotCompilable(str(exc)) from None
+    T, nt = pk.T, pk.T.shape[1]
+    out = []
+    for j in range(nt):
+        kind, p0, s0, ns = (int(x) for x in T[:, j])
+        p1 = int(T[1, j + 1]) if j + 1 < nt else pk.P.size
+        st0 = pk.S[s0:s0 + n * ns].reshape(n, ns).copy()
+        if kind == KIND["pid"] and np.any(st0[:, 4] != 0.0):
             raise NotCompilable("the PID law has run already (reset it first)")
-        i = law._int
-        s0 = np.zeros((n, 5))
-        s0[:, 0], s0[:, 1], s0[:, 2] = i.y, i.prev, law._d
-        return [("pid", 1.0, [law.kp, law.ki, law.kd, i.p, i.q, law._da, law._db], s0)]
-    if t is robust.Hinf:
-        cd, dd, adt, bdt, c0 = law._mats
-        k = cd.shape[0]
-        p = [c0, float(k), *cd.tolist(), *dd.tolist(), *adt.ravel().tolist(), *bdt.ravel().tolist()]
-        return [("hinf", 1.0, p, np.array(law._xk, dtype=float).reshape(n, k))]
-    if t is robust.PIDHinf:
-        a = law.alpha
-        return [_one(law._hinf, n, dt, a), _one(law._pid, n, dt, 1 - a)]
-    if t is robust.PIDDoubleHinf:
-        a, b = law.alpha, law.beta
-        return [_one(law._k1, n, dt, a), _one(law._k2, n, dt, b), _one(law._pid, n, dt, 1 - a - b)]
-    if t is robust.ClippedLQR:
-        p = law._p
-        return [("lqr", 1.0, [*law.K.tolist(), p.spring_rate, p.unsprung_mass, p.tire_stiffness], np.zeros((n, 0)))]
-    raise NotCompilable(f"law {getattr(law, 'name', t.__name__)!r} has no compiled form")
-
-
-def _one(law, n, dt, w):
-    (term,) = _law_terms(law, n, dt)
-    return (term[0], w, term[2], term[3])
+        out.append((kind, float(pk.W[j]), pk.P[p0:p1].copy(), st0))
+    return out
 
 
 def pack_plugin(plugin) -> CompiledECU:
@@ -237,7 +191,6 @@ def pack_plugin(plugin) -> CompiledECU:
     if len(key) != 1 or len({e.dt for e in ecus}) != 1:
         raise NotCompilable("axle ECUs with different sensor settings or rates")
     s0 = sens[0]
-    dt = ecus[0].dt
     kinds, p0, s0s, ns_l, ws, P, S_parts = [], [], [], [], [], [], []
     t0, nt, kin = (np.zeros(nc, np.int64) for _ in range(3))
     dk = np.zeros(nc, np.int64)
@@ -251,12 +204,12 @@ def pack_plugin(plugin) -> CompiledECU:
         dk[sl] = _DAMPER[name]
         lo[sl], hi[sl] = d.c_lo, d.c_hi
         n = sl.stop - sl.start
-        terms = _law_terms(ecu.controller, n, dt)
+        terms = _law_terms(ecu.controller, n)
         t0[sl] = len(kinds)
         kin[sl] = np.arange(n)
         nt[sl] = len(terms)
         for kind, w, par, st0 in terms:
-            kinds.append(KIND[kind])
+            kinds.append(kind)
             ws.append(float(w))
             p0.append(sum(len(x) for x in P))
             P.append(np.array(par, dtype=float))
@@ -298,86 +251,6 @@ except ImportError:  # pragma: no cover - numba is a dependency; the engines fal
     def njit(*a, **k):
         return (lambda f: f) if not a or not callable(a[0]) else a[0]
 
-
-@njit(cache=True, inline="always")
-def _where(c, a, b):
-    return a if c else b
-
-@njit(cache=True, nogil=True)
-def law_force(kind, P, p0, S, s, a, w, d, r, v, wv, fl):
-    """One term's wanted force at one corner (the laws of truckride.control.laws/robust)."""
-    if kind == 0:  # Passive: c v
-        return P[p0] * r
-    if kind <= 4:  # on-off: where(on, c_max, c_min) v
-        if kind == 1:
-            on = v * r >= 0.0
-        elif kind == 2:
-            on = wv * r <= 0.0
-        elif kind == 3:
-            on = d * r <= 0.0
-        else:
-            on = w * r >= 0.0
-        return _where(on, P[p0 + 1], P[p0]) * r
-    if kind == 5:
-        return P[p0] * v
-    if kind == 6:
-        return P[p0] * wv
-    if kind == 7:
-        return P[p0] * d
-    if kind == 8:
-        return P[p0] * (P[p0 + 1] * r + P[p0 + 2] * v)
-    if kind == 9:  # Kashem: ms += k (v² − ms); gain from sqrt(ms)
-        ms = S[s] + P[p0 + 4] * (r**2 - S[s])
-        S[s] = ms
-        vs, vr = P[p0 + 2], P[p0 + 3]
-        q = (math.sqrt(ms) - vs) / (vr - vs)
-        q = q if q > 0.0 else 0.0
-        q = q if q < 1.0 else 1.0
-        return (P[p0] + q * (P[p0 + 1] - P[p0])) * v
-    if kind == 10:  # hybrid
-        c = _where(v * r >= 0.0, P[p0], P[p0 + 1]) + _where(wv * r <= 0.0, P[p0 + 2], P[p0 + 3])
-        if P[p0 + 6] != 0.0:
-            c = c + _where(d * r <= 0.0, P[p0 + 4], P[p0 + 5])
-        return c * r
-    if kind == 11:  # SH-ADD
-        if a * a - P[p0] * v * v <= 0.0:
-            on = v * r > 0.0
-        else:
-            on = a * r > 0.0
-        return _where(on, P[p0 + 2], P[p0 + 1]) * r
-    if kind == 12:  # PID on the body acceleration; S: y, prev, d, e_prev, started
-        if S[s + 4] == 0.0:
-            S[s + 3] = a
-            S[s + 4] = 1.0
-        dd = P[p0 + 5] * S[s + 2] + P[p0 + 6] * (a - S[s + 3])
-        S[s + 2] = dd
-        S[s + 3] = a
-        y = P[p0 + 3] * S[s] + P[p0 + 4] * (a + S[s + 1])
-        S[s] = y
-        S[s + 1] = a
-        return P[p0] * a + P[p0 + 1] * y + P[p0 + 2] * dd
-    if kind == 13:  # H-infinity: u = x·cd + y·dd; x ← x Adᵀ + y Bdᵀ; F = c0 v + u
-        k = int(P[p0 + 1])
-        cd = p0 + 2
-        dv = cd + k
-        adt = dv + 2
-        bdt = adt + k * k
-        u = 0.0
-        for j in range(k):
-            u += S[s + j] * P[cd + j]
-        u = u + (d * P[dv] + v * P[dv + 1])
-        xn = np.empty(k)
-        for i in range(k):
-            acc = 0.0
-            for j in range(k):
-                acc += S[s + j] * P[adt + j * k + i]
-            xn[i] = acc + (d * P[bdt + i] + v * P[bdt + k + i])
-        for i in range(k):
-            S[s + i] = xn[i]
-        return P[p0] * r + u
-    # LQR: F = -(K0 d + K1 ẋ1 + K2 tdef + K3 ẋ2)
-    tdef = (P[p0 + 4] * d + fl - P[p0 + 5] * w) / P[p0 + 6]
-    return -(P[p0] * d + P[p0 + 1] * v + P[p0 + 2] * tdef + P[p0 + 3] * wv)
 
 @njit(cache=True, nogil=True)
 def _ecu_kernel(idx, ba, wa, defl_c, rate_c, vt, z, icfg, fcfg, sig, term_kind, term_p0, term_s0, term_ns,
@@ -427,42 +300,17 @@ def _ecu_kernel(idx, ba, wa, defl_c, rate_c, vt, z, icfg, fcfg, sig, term_kind, 
         wv = vv - raw3
         # the law: a weighted sum of terms (Python order: w0 f0 + w1 f1 + ...)
         t0, nt, k_in = corner_t0[i], corner_nt[0, i], corner_nt[1, i]
-        fw = 0.0
-        for j in range(t0, t0 + nt):
-            # state of corner i: its index inside its axle's block of corners
-            s = term_s0[j] + k_in * term_ns[j]
-            fj = law_force(term_kind[j], P, term_p0[j], S, s, raw0, raw1, raw2, raw3, vv, wv,
-                           sens[2, i])
-            fw = fj if nt == 1 else (fw + term_w[j] * fj if j > t0 else term_w[j] * fj)
-        # envelope of the memoryless damper, the semi-active projection, the inverse
+        # (the state of corner i: its index inside its axle's block of corners)
+        fw = corner_force(term_kind, term_p0, term_s0, term_ns, term_w, t0, nt, k_in, P, S, raw0, raw1, raw2,
+                          raw3, vv, wv, sens[2, i])
+        # envelope of the memoryless damper, the semi-active projection, the inverse (the Python ECU's)
         cl, ch = c_lo[i], c_hi[i]
-        f0, f1 = cl * raw3, ch * raw3
-        lo, hi = (f1, f0) if f1 < f0 else (f0, f1)
-        lo_d = lo if raw3 < 0 else (0.0 if 0.0 > lo else lo)
-        hi_d = hi if raw3 > 0 else (0.0 if 0.0 < hi else hi)
-        f = lo_d if (lo_d > fw or lo_d != lo_d) else fw
-        f = hi_d if (hi_d < f or hi_d != hi_d) else f
-        if lo_d > hi_d:
-            f = lo if abs(lo) < abs(hi) else hi
+        f, u = memoryless_command(damper_kind[i], cl, ch, raw3, fw)
         clipped[i] = f != fw
+        # the plant's damper: true extension rate
         if damper_kind[i] == 0:
-            cdf = ch - cl
-            u = (f / raw3 - cl) / cdf if raw3 != 0.0 else math.nan
-            flo, fhi = cl * raw3, ch * raw3
-            sg = 1.0 if fhi >= flo else -1.0
-            if sg * (f - flo) <= 0:
-                u = 0.0
-            elif sg * (f - fhi) >= 0:
-                u = 1.0
-            elif u != u:
-                u = 0.0
-            else:
-                u = u if u > 0.0 else 0.0
-                u = u if u < 1.0 else 1.0
-            # the plant's damper: true extension rate
-            fd = (cl + u * cdf) * (-rate_c[i])
+            fd = (cl + u * (ch - cl)) * (-rate_c[i])
         else:
-            u = 1.0 if abs(ch * raw3 - f) < abs(cl * raw3 - f) else 0.0
             fd = (ch if u >= 0.5 else cl) * (-rate_c[i])
         sens[2, i] = f
         f_del[i] = fd

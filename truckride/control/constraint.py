@@ -60,7 +60,7 @@ def semi_active_clip_floats(f_wanted: list, v_rel: list, f_lo: list, f_hi: list)
 
     The same projection, written with the comparisons NumPy's ``maximum``/``minimum``/``where``
     make (NaN propagation included), so the result equals the array version bit for bit
-    (``tests/control/test_control_fast_paths.py``); for 4 corners it costs ~1 µs instead of ~7.
+    (``tests/control/test_control_laws.py``); for 4 corners it costs ~1 µs instead of ~7.
 
     Returns
     -------

@@ -22,10 +22,14 @@ import numpy as np
 from truckride._validate import positive
 from truckride.control.base import Controller
 from truckride.control.constraint import semi_active_clip, semi_active_clip_floats
+from truckride.control.kernels import KernelLaw, jit_all
 from truckride.control.sensors import SensorModel
-from truckride.damper import Damper, fast_paths_enabled, inverse_command
+from truckride.damper import Damper, IdealVariableDamper, OnOffDamper, inverse_command
 from truckride.damper.base import SMALL
-from truckride.errors import InputError
+from truckride.errors import InputError, UnstableSimulationError
+
+#: memoryless damper types whose envelope and inverse the compiled ECU step evaluates (kind id)
+_MEMORYLESS = {IdealVariableDamper: 0, OnOffDamper: 1}
 
 __all__ = ["ECU", "cosim_commands", "TruckPlugin"]
 
@@ -54,7 +58,7 @@ class ECU:
         self.sensors = sensors or SensorModel()
         # inverse_command(method="auto") uses the model's closed form where it has one: call it directly
         self._inverse = getattr(damper, "command_for_force", None)
-        # float kernels of the small-vector path (truckride.damper.base), where the model has both
+        # float kernels for a few corners (truckride.damper.base), where the model has both
         env = getattr(damper, "force_envelope_floats", None)
         inv = getattr(damper, "command_for_force_floats", None)
         self._floats = (env, inv) if env is not None and inv is not None else None
@@ -71,6 +75,15 @@ class ECU:
         self.clipped = np.zeros(self.n, dtype=bool)
         self._shape = (self.n,)
         self._small = self.n <= SMALL
+        # a registered law and a memoryless damper: law, projection and inverse in one compiled call
+        d = self.damper
+        kind = _MEMORYLESS.get(type(d))
+        self._fused = None
+        self._own = isinstance(self.controller, KernelLaw)
+        if kind is not None and self._own:
+            lo = np.array(np.broadcast_to(np.asarray(d.c_lo, dtype=float), self._shape))
+            hi = np.array(np.broadcast_to(np.asarray(d.c_hi, dtype=float), self._shape))
+            self._fused = (kind, lo, hi, jit_all().ecu_forces)
 
     def update(self, t: float, body_acc, wheel_acc, defl, v_rel, body_vel_true=None) -> np.ndarray:
         """One control instant: true plant signals in, damper command out (held until the next).
@@ -78,10 +91,13 @@ class ECU:
         After the call, :attr:`f_wanted`, :attr:`f_target`, :attr:`clipped` and :attr:`command`
         are new arrays (safe to keep without copying).
 
-        For up to :data:`~truckride.damper.base.SMALL` corners and a damper with float kernels
-        (``force_envelope_floats``, ``command_for_force_floats``) the envelope, the projection
+        A registered law (:class:`~truckride.control.kernels.KernelLaw`) with the ideal or on-off
+        damper runs law, projection and inverse in one compiled call
+        (:func:`~truckride.control.kernels.ecu_forces`, the compiled ECU's own arithmetic). Otherwise,
+        for up to :data:`~truckride.damper.base.SMALL` corners and a damper with float kernels
+        (``force_envelope_floats``, ``command_for_force_floats``), the envelope, the projection
         (:func:`~truckride.control.constraint.semi_active_clip_floats`) and the inverse run on
-        Python floats, bit-identical to the array path and ~5 times cheaper for 4 corners.
+        Python floats, ~5 times cheaper than NumPy for 4 corners; all three are bit-identical.
 
         Parameters
         ----------
@@ -93,9 +109,22 @@ class ECU:
             Exact body velocity, used only by ``SensorModel(velocity="true")``.
         """
         m = self.sensors.measure(t, body_acc, wheel_acc, defl, v_rel, body_vel_true)
-        fw = np.array(self.controller.force(m), dtype=float)
+        fu = self._fused
+        if fu is not None and m.v_rel.shape == self._shape:
+            pk = self.controller._current(self.n)
+            out = np.empty((3, self.n))
+            clipped = np.empty(self.n, dtype=np.bool_)
+            if fu[3](pk.T, pk.W, pk.P, pk.S, m.body_acc, m.wheel_acc, m.defl, m.v_rel, m.body_vel,
+                          m.wheel_vel, m.f_last, fu[0], fu[1], fu[2], out, clipped):
+                raise UnstableSimulationError("damper force is not finite (diverged or invalid input)")
+            self.f_wanted, self.f_target, self.command, self.clipped = out[0], out[1], out[2], clipped
+            self.sensors.applied(out[1])
+            return out[2]
+        fw = self.controller.force(m)
+        if not self._own:  # a registered law returns a new float array; others are copied
+            fw = np.array(fw, dtype=float)
         fl = self._floats
-        if fl is not None and self._small and fw.shape == self._shape and fast_paths_enabled():
+        if fl is not None and self._small and fw.shape == self._shape:
             vl = m.v_rel.tolist()
             xl = m.defl.tolist()
             lo, hi = fl[0](vl, xl)

@@ -7,6 +7,10 @@ continuous laws return the ideal hook force itself; the semi-active projection
 exactly the clipped laws of thesis eqs. 4.7, 4.19 and 4.26 (``F = 0`` requested in the "off"
 condition becomes ``c_min v``), which ``tests/control`` checks against the equations written out.
 
+Each class holds and checks its parameters and packs them into the parameter row of its law's
+scalar function in :mod:`truckride.control.kernels` (the one place its arithmetic lives, shared
+with the compiled ECU); ``force`` evaluates that function on every corner.
+
 Thesis errors corrected here (checked against the original literature)
 -----------------------------------------------------------------------
 * Groundhook (eqs. 4.20, 4.21, 4.23): the thesis writes ``F = c_gnd ẋ2`` with the condition
@@ -51,12 +55,12 @@ import numpy as np
 
 from truckride._validate import positive
 from truckride.control.base import (
-    Controller,
     Measured,
     check_damping_range,
     check_gain,
     check_weight,
 )
+from truckride.control.kernels import KernelLaw
 from truckride.errors import InputError
 
 __all__ = [
@@ -98,20 +102,17 @@ def on_balance(m: Measured) -> np.ndarray:
     return m.defl * m.v_rel <= 0.0
 
 
-class _OnOff(Controller):
+class _OnOff(KernelLaw):
     """``F = c_max v`` where the condition holds, else ``c_min v``."""
 
     def __init__(self, c_min: float = 258.0, c_max: float = 2838.0):
         self.c_min, self.c_max = check_damping_range(c_min, c_max)
 
-    def _on(self, m: Measured) -> np.ndarray:  # pragma: no cover - interface
-        raise NotImplementedError
-
-    def force(self, m: Measured) -> np.ndarray:
-        return np.where(self._on(m), self.c_max, self.c_min) * m.v_rel
+    def _row(self):
+        return [self.c_min, self.c_max]
 
 
-class Passive(Controller):
+class Passive(KernelLaw):
     """Passive reference ``F = c v`` (thesis Fig. 4.1 a).
 
     Parameters
@@ -121,43 +122,38 @@ class Passive(Controller):
     """
 
     name = "passive"
+    kernel = "passive"
     linear = True
 
     def __init__(self, c: float = 1290.0):
         self.c = check_gain("passive damping c", c, "N s/m")
 
-    def force(self, m: Measured) -> np.ndarray:
-        return self.c * m.v_rel
+    def _row(self):
+        return [self.c]
 
 
 class SkyhookOnOff(_OnOff):
     """On-off skyhook, thesis eq. 4.9 (Karnopp et al. 1974): ``c_max`` if ``ẋ1 v >= 0``."""
 
     name = "skyhook-onoff"
-
-    def _on(self, m):
-        return on_skyhook(m)
+    kernel = "sky-onoff"
 
 
 class GroundhookOnOff(_OnOff):
     """On-off groundhook, thesis eq. 4.28 (Valášek et al. 1997): ``c_max`` if ``-ẋ2 v >= 0``."""
 
     name = "groundhook-onoff"
-
-    def _on(self, m):
-        return on_groundhook(m)
+    kernel = "gnd-onoff"
 
 
 class BalanceOnOff(_OnOff):
     """On-off balance, thesis eq. 4.16 (Liu et al. 2005): ``c_max`` if ``(x1 - x2) v <= 0``."""
 
     name = "balance-onoff"
-
-    def _on(self, m):
-        return on_balance(m)
+    kernel = "bal-onoff"
 
 
-class SkyhookContinuous(Controller):
+class SkyhookContinuous(KernelLaw):
     """Continuous skyhook: wanted ``F = c_sky ẋ1`` (thesis eqs. 4.2–4.7, Karnopp 1974).
 
     After the semi-active projection this is eq. 4.7:
@@ -170,15 +166,16 @@ class SkyhookContinuous(Controller):
     """
 
     name = "skyhook"
+    kernel = "skyhook"
 
     def __init__(self, c_sky: float = 1290.0):
         self.c_sky = check_gain("c_sky", c_sky, "N s/m")
 
-    def force(self, m):
-        return self.c_sky * m.body_vel
+    def _row(self):
+        return [self.c_sky]
 
 
-class GroundhookContinuous(Controller):
+class GroundhookContinuous(KernelLaw):
     """Continuous groundhook: wanted ``F = -c_gnd ẋ2`` (thesis eqs. 4.21–4.26, sign corrected).
 
     After projection: eq. 4.26, ``c_d = max[c_min, min[-c_gnd ẋ2 / v, c_max]]`` when
@@ -186,15 +183,16 @@ class GroundhookContinuous(Controller):
     """
 
     name = "groundhook"
+    kernel = "groundhook"
 
     def __init__(self, c_gnd: float = 1290.0):
         self.c_gnd = check_gain("c_gnd", c_gnd, "N s/m")
 
-    def force(self, m):
-        return -self.c_gnd * m.wheel_vel
+    def _row(self):
+        return [-self.c_gnd]
 
 
-class BalanceContinuous(Controller):
+class BalanceContinuous(KernelLaw):
     """Continuous balance: wanted ``F = -k_s (x1 - x2)`` (thesis eqs. 4.17–4.19, Liu et al. 2005).
 
     The damper cancels the spring force while that is dissipative; after projection: eq. 4.19.
@@ -206,12 +204,13 @@ class BalanceContinuous(Controller):
     """
 
     name = "balance"
+    kernel = "balance"
 
     def __init__(self, k_s: float = 19960.0):
         self.k_s = check_gain("k_s", k_s, "N/m")
 
-    def force(self, m):
-        return -self.k_s * m.defl
+    def _row(self):
+        return [-self.k_s]
 
 
 class StreckerModifiedGroundhook(_OnOff):
@@ -222,12 +221,10 @@ class StreckerModifiedGroundhook(_OnOff):
     """
 
     name = "groundhook-strecker"
-
-    def _on(self, m):
-        return m.wheel_acc * m.v_rel >= 0.0
+    kernel = "strecker"
 
 
-class BakarModifiedSkyhook(Controller):
+class BakarModifiedSkyhook(KernelLaw):
     """Bakar et al. (2015) modified skyhook (thesis eq. 1.6, sign corrected).
 
     Wanted ``F = c_ms [α v + (1 - α) ẋ1]``: a passive damper ``α c_ms`` in parallel with a
@@ -243,16 +240,17 @@ class BakarModifiedSkyhook(Controller):
     """
 
     name = "skyhook-bakar"
+    kernel = "bakar"
 
     def __init__(self, c_ms: float = 2580.0, alpha: float = 0.5):
         self.c_ms = check_gain("c_ms", c_ms, "N s/m")
         self.alpha = check_weight("alpha (Bakar passive-to-skyhook ratio)", alpha)
 
-    def force(self, m):
-        return self.c_ms * (self.alpha * m.v_rel + (1 - self.alpha) * m.body_vel)
+    def _row(self):
+        return [self.c_ms, self.alpha, 1 - self.alpha]
 
 
-class KashemAdaptiveSkyhook(Controller):
+class KashemAdaptiveSkyhook(KernelLaw):
     """Kashem et al. (2015) continuous skyhook with a road-adaptive gain (thesis eq. 1.10).
 
     The law is eq. 1.10 with its bounds corrected (see the module notes): the continuous skyhook
@@ -274,6 +272,7 @@ class KashemAdaptiveSkyhook(Controller):
     """
 
     name = "skyhook-kashem"
+    kernel = "kashem"
 
     def __init__(self, c_sky_smooth: float = 2580.0, c_sky_rough: float = 1290.0,
                  v_smooth: float = 0.02, v_rough: float = 0.2, window: float = 1.0):
@@ -285,20 +284,25 @@ class KashemAdaptiveSkyhook(Controller):
             raise InputError(f"v_rough must exceed v_smooth, got v_smooth={v_smooth:g}, v_rough={v_rough:g} m/s")
         self.window = positive("window", window, "s")
 
-    def reset(self, n, dt):
-        self._ms = np.full(n, self.v_smooth**2)
+    def _prepare(self, n, dt):
         self._k = 1.0 - math.exp(-dt / self.window)
 
+    def _row(self):
+        return [self.c_sky_smooth, self.c_sky_rough, self.v_smooth, self.v_rough, self._k]
+
+    def _state0(self, n):
+        return np.full((n, 1), self.v_smooth**2)
+
+    @property
+    def _ms(self) -> np.ndarray:
+        """Running mean square of the extension rate per corner [m²/s²] (a view of the state)."""
+        return self._pk.S
+
     def gain(self) -> np.ndarray:
-        """Present skyhook gain per corner [N s/m]."""
+        """Present skyhook gain per corner [N s/m] (the schedule of the law's function)."""
         s = np.sqrt(self._ms)
-        # np.minimum(np.maximum(.)) is np.clip for these values (NaN kept) at half its cost
         r = np.minimum(np.maximum((s - self.v_smooth) / (self.v_rough - self.v_smooth), 0.0), 1.0)
         return self.c_sky_smooth + r * (self.c_sky_rough - self.c_sky_smooth)
-
-    def force(self, m):
-        self._ms += self._k * (m.v_rel**2 - self._ms)
-        return self.gain() * m.body_vel
 
 
 #: Thesis Table 4.3 weights (hit-and-trial optimised on the Table 4.2 quarter car).
@@ -306,7 +310,7 @@ TABLE_4_3 = {"hy-sh-gh": {"sky": 0.85}, "hy-sh-b": {"sky": 0.4}, "hy-gh-b": {"gn
              "hy-sh-gh-b": {"sky": 0.65, "gnd": 0.15}}
 
 
-class Hybrid(Controller):
+class Hybrid(KernelLaw):
     """Hybrid of on-off skyhook, groundhook and balance forces (thesis §4.4, Table 4.1).
 
     ``F = w_sky F_sky + w_gnd F_gnd + w_bal F_bal`` with each component the on-off force
@@ -329,6 +333,7 @@ class Hybrid(Controller):
     """
 
     name = "hybrid"
+    kernel = "hybrid"
 
     def __init__(self, sky: float = 0.0, gnd: float = 0.0, *, use_balance: bool = True,
                  c_min: float = 258.0, c_max: float = 2838.0, name: str | None = None):
@@ -341,7 +346,6 @@ class Hybrid(Controller):
             self.gnd = 1.0 - self.sky
         self.bal = 0.0 if not self.use_balance else 1.0 - self.sky - self.gnd
         self.c_min, self.c_max = check_damping_range(c_min, c_max)
-        self._weighted = None
         if name:
             self.name = name
 
@@ -355,18 +359,12 @@ class Hybrid(Controller):
             w[key] = kw.pop("weight")
         return cls(use_balance=name != "hy-sh-gh", name=name, **w, **kw)
 
-    def force(self, m):
-        # w * where(on, c_max, c_min) == where(on, w c_max, w c_min) element by element, so the
-        # weighted coefficients are formed once (bit-identical, three multiplications fewer)
-        ws = self._weighted
-        if ws is None or ws[0] != (self.sky, self.gnd, self.bal, self.c_min, self.c_max):
-            ws = self._weighted = ((self.sky, self.gnd, self.bal, self.c_min, self.c_max),
-                                   *((w * self.c_max, w * self.c_min) for w in (self.sky, self.gnd, self.bal)))
-        (sh, sl), (gh, gl), (bh, bl) = ws[1], ws[2], ws[3]
-        c = np.where(on_skyhook(m), sh, sl) + np.where(on_groundhook(m), gh, gl)
-        if self.bal:
-            c = c + np.where(on_balance(m), bh, bl)
-        return c * m.v_rel
+    def _row(self):
+        # w * where(on, c_max, c_min) == where(on, w c_max, w c_min): the weighted coefficients are
+        # packed (bit-identical to weighting the component forces, three multiplications fewer)
+        c_hi, c_lo = self.c_max, self.c_min
+        return [self.sky * c_hi, self.sky * c_lo, self.gnd * c_hi, self.gnd * c_lo,
+                self.bal * c_hi, self.bal * c_lo, 1.0 if self.bal else 0.0]
 
 
 class SkyhookADD(_OnOff):
@@ -385,13 +383,12 @@ class SkyhookADD(_OnOff):
     """
 
     name = "sh-add"
+    kernel = "sh-add"
 
     def __init__(self, crossover: float = 2.0, c_min: float = 258.0, c_max: float = 2838.0):
         super().__init__(c_min, c_max)
         self.crossover = positive("SH-ADD crossover", crossover, "Hz")
         self._alpha2 = (2 * math.pi * self.crossover) ** 2
 
-    def _on(self, m):
-        a, v, s = m.body_acc, m.body_vel, m.v_rel
-        sh = a * a - self._alpha2 * v * v <= 0.0
-        return np.where(sh, v * s > 0.0, a * s > 0.0)
+    def _row(self):
+        return [self._alpha2, self.c_min, self.c_max]

@@ -28,6 +28,10 @@ documented choices; the thesis (Appendix F) gives no numbers. ``control.hinfsyn`
 SB10AD) returns the γ-suboptimal central controller; it is discretised by Tustin's rule at
 the control rate.
 
+Each controller's arithmetic is its scalar function in :mod:`truckride.control.kernels` (shared
+with the compiled ECU); the classes design, discretise and pack (PID-H∞ and PID-double-H∞: a
+weighted sum of their terms' functions).
+
 PID and Table 4.4
 -----------------
 Thesis eq. 4.39 with the body acceleration fed back (set point 0, "from the output the
@@ -49,7 +53,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from truckride._validate import positive
-from truckride.control.base import Controller, Measured, check_gain, check_weight
+from truckride.control.base import check_gain, check_weight
+from truckride.control.kernels import KernelLaw
 from truckride.errors import InputError
 from truckride.params import QuarterCarParams, load_quarter_car
 
@@ -262,26 +267,11 @@ def design_hinf(params="thesis", weights: HinfWeights = RIDE_WEIGHTS, c0: float 
     return d
 
 
-class _LeakyIntegrator:
-    """Trapezoidal ``1/(s + ω_c)`` per corner (bounded response to an accelerometer bias)."""
-
-    def __init__(self, cutoff: float = 0.05):
-        self.cutoff = cutoff
-
-    def reset(self, n, dt):
-        wc = 2 * math.pi * self.cutoff
-        self.p = (1 - wc * dt / 2) / (1 + wc * dt / 2)
-        self.q = (dt / 2) / (1 + wc * dt / 2)
-        self.y = np.zeros(n)
-        self.prev = np.zeros(n)
-
-    def __call__(self, e):
-        self.y = self.p * self.y + self.q * (e + self.prev)
-        self.prev = np.array(e, dtype=float)
-        return self.y
+#: Corner frequency of the PID's leaky integrator [Hz] (bounded response to an accelerometer bias).
+INTEGRATOR_CUTOFF = 0.05
 
 
-class PID(Controller):
+class PID(KernelLaw):
     """PID on the body acceleration, thesis eq. 4.39 (see the module notes for the reading).
 
     Parameters
@@ -297,6 +287,7 @@ class PID(Controller):
     """
 
     name = "pid"
+    kernel = "pid"
     linear = True
 
     def __init__(self, kp: float = 100.0, ki: float = 16000.0, kd: float = 1.0, derivative_filter: float = 30.0):
@@ -304,26 +295,24 @@ class PID(Controller):
         self.ki = check_gain("PID gain ki", ki, "N s/m")
         self.kd = check_gain("PID gain kd", kd, "kg s")
         self.derivative_filter = positive("derivative_filter", derivative_filter, "Hz")
-        self._int = _LeakyIntegrator()
 
-    def reset(self, n, dt):
-        self._int.reset(n, dt)
+    def _prepare(self, n, dt):
+        # trapezoidal leaky integrator 1/(s + ω_c) and Tustin derivative filter at the period dt
+        wc = 2 * math.pi * INTEGRATOR_CUTOFF
+        self._p = (1 - wc * dt / 2) / (1 + wc * dt / 2)
+        self._q = (dt / 2) / (1 + wc * dt / 2)
         tau = 1 / (2 * math.pi * self.derivative_filter)
         self._da = (2 * tau - dt) / (2 * tau + dt)
         self._db = 2 / (2 * tau + dt)
-        self._d = np.zeros(n)
-        self._e_prev = None
 
-    def force(self, m: Measured):
-        e = m.body_acc
-        if self._e_prev is None:
-            self._e_prev = np.array(e, dtype=float)
-        self._d = self._da * self._d + self._db * (e - self._e_prev)
-        self._e_prev = np.array(e, dtype=float)
-        return self.kp * e + self.ki * self._int(e) + self.kd * self._d
+    def _row(self):
+        return [self.kp, self.ki, self.kd, self._p, self._q, self._da, self._db]
+
+    def _state0(self, n):
+        return np.zeros((n, 5))  # integrator y, its previous input, derivative, previous e, started
 
 
-class Hinf(Controller):
+class Hinf(KernelLaw):
     """H∞ output feedback ``u = K(s) [defl, ẋ1]``; wanted force ``c0 v + u`` (see module notes).
 
     Parameters
@@ -335,6 +324,7 @@ class Hinf(Controller):
     """
 
     name = "hinf"
+    kernel = "hinf"
     linear = True
 
     def __init__(self, params="thesis", weights: HinfWeights = RIDE_WEIGHTS):
@@ -343,31 +333,32 @@ class Hinf(Controller):
             raise InputError("H-infinity design is not closed-loop stable for these weights")
         self.gamma = self.design.gamma
 
-    def reset(self, n, dt):
+    def _prepare(self, n, dt):
         self._Ad, self._Bd, self._Cd, self._Dd = self.design.discretize(dt)
-        self._xk = np.zeros((n, self._Ad.shape[0]))
-        # the same operands as before, formed once (views; the products are unchanged)
-        self._mats = (self._Cd[0], self._Dd[0], self._Ad.T, self._Bd.T, self.design.c0)
-        self._y = np.empty((n, 2))
 
-    def force(self, m: Measured):
-        cd, dd, adt, bdt, c0 = self._mats
-        y = self._y  # [defl, ẋ1] per corner, filled in place (np.column_stack costs ~2 µs)
-        y[:, 0] = m.defl
-        y[:, 1] = m.body_vel
-        u = self._xk @ cd + y @ dd
-        self._xk = self._xk @ adt + y @ bdt
-        return c0 * m.v_rel + u
+    def _row(self):
+        k = self._Ad.shape[0]
+        return [self.design.c0, float(k), *self._Cd[0].tolist(), *self._Dd[0].tolist(),
+                *self._Ad.T.ravel().tolist(), *self._Bd.T.ravel().tolist()]
+
+    def _state0(self, n):
+        return np.zeros((n, self._Ad.shape[0]))
+
+    @property
+    def _xk(self) -> np.ndarray:
+        """Controller state per corner, shape (n, order) (a view of the law's state)."""
+        return self._pk.S.reshape(self._pk.n, -1)
 
     def describe(self):
         return {"name": self.name, "gamma": self.gamma, "controller_order": int(self.design.K.nstates)}
 
 
-class PIDHinf(Controller):
+class PIDHinf(KernelLaw):
     """PID-based H∞, thesis eq. 4.40: ``F = α F_H∞ + (1 - α) F_PID`` (Table 4.4 defaults)."""
 
     name = "pid-hinf"
     linear = True
+    _composite = True
 
     def __init__(self, kp: float = 100.0, ki: float = 16000.0, kd: float = 1.0, alpha: float = 0.5,
                  params="thesis", weights: HinfWeights = RIDE_WEIGHTS):
@@ -377,15 +368,15 @@ class PIDHinf(Controller):
         self.kp, self.ki, self.kd = self._pid.kp, self._pid.ki, self._pid.kd
         self.gamma = self._hinf.gamma
 
-    def reset(self, n, dt):
-        self._pid.reset(n, dt)
-        self._hinf.reset(n, dt)
+    def _prepare(self, n, dt):
+        self._pid._prepare(n, dt)
+        self._hinf._prepare(n, dt)
 
-    def force(self, m):
-        return self.alpha * self._hinf.force(m) + (1 - self.alpha) * self._pid.force(m)
+    def _terms(self):
+        return [(self.alpha, self._hinf), (1 - self.alpha, self._pid)]
 
 
-class PIDDoubleHinf(Controller):
+class PIDDoubleHinf(KernelLaw):
     """PID-based double H∞, thesis eq. 4.41: ``α F_K1 + β F_K2 + (1 - α - β) F_PID``.
 
     ``K1`` uses :data:`RIDE_WEIGHTS`, ``K2`` :data:`HOLDING_WEIGHTS` (Table 4.4 defaults
@@ -394,6 +385,7 @@ class PIDDoubleHinf(Controller):
 
     name = "pid-double-hinf"
     linear = True
+    _composite = True
 
     def __init__(self, kp: float = 500.0, ki: float = 206854.87, kd: float = 10.0, alpha: float = 0.45,
                  beta: float = 0.45, params="thesis"):
@@ -407,13 +399,13 @@ class PIDDoubleHinf(Controller):
         self.kp, self.ki, self.kd = self._pid.kp, self._pid.ki, self._pid.kd
         self.gamma_k1, self.gamma_k2 = self._k1.gamma, self._k2.gamma
 
-    def reset(self, n, dt):
+    def _prepare(self, n, dt):
         for c in (self._pid, self._k1, self._k2):
-            c.reset(n, dt)
+            c._prepare(n, dt)
 
-    def force(self, m):
+    def _terms(self):
         a, b = self.alpha, self.beta
-        return a * self._k1.force(m) + b * self._k2.force(m) + (1 - a - b) * self._pid.force(m)
+        return [(a, self._k1), (b, self._k2), (1 - a - b, self._pid)]
 
 
 def lqr_gain(params="thesis", *, q_acc: float = 1.0, q_tire: float = 1e-6, q_travel: float = 0.0,
@@ -440,7 +432,7 @@ def lqr_gain(params="thesis", *, q_acc: float = 1.0, q_tire: float = 1e-6, q_tra
     return (np.linalg.solve(R, B.T @ X + N.T)).ravel()
 
 
-class ClippedLQR(Controller):
+class ClippedLQR(KernelLaw):
     """Clipped-optimal LQR (Tseng & Hedrick 1994): ``F = -K x̂``, then the semi-active projection.
 
     The state is what the ECU has: extension and its rate (height sensor), the integrated body
@@ -455,6 +447,7 @@ class ClippedLQR(Controller):
     """
 
     name = "lqr"
+    kernel = "lqr"
     linear = True
 
     def __init__(self, params="thesis", q_acc: float = 1.0, q_tire: float = 1e-6, q_travel: float = 0.0,
@@ -466,8 +459,6 @@ class ClippedLQR(Controller):
         self._p = _qc(params)
         self.K = lqr_gain(self._p, q_acc=self.q_acc, q_tire=self.q_tire, q_travel=self.q_travel, r=self.r)
 
-    def force(self, m):
+    def _row(self):
         p = self._p
-        tdef = (p.spring_rate * m.defl + m.f_last - p.unsprung_mass * m.wheel_acc) / p.tire_stiffness
-        k = self.K
-        return -(k[0] * m.defl + k[1] * m.body_vel + k[2] * tdef + k[3] * m.wheel_vel)
+        return [*self.K.tolist(), p.spring_rate, p.unsprung_mass, p.tire_stiffness]

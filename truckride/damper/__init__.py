@@ -14,15 +14,15 @@ conventions are in :mod:`truckride.damper.base`.
 :func:`inverse_command`     wanted force → command (saturated), any model
 :class:`DelayedDamper`      pure command delay (1.5–20 ms, Strecker et al. 2015)
 :func:`loops`               sinusoidal test: peak force, offset, energy per cycle
-:func:`array_paths`         context: force the NumPy paths (reference for the float paths)
 ==========================  ==============================================================
 
-For a few dampers (<= 16, the corners of a vehicle) the models run on Python floats, which
-is several times cheaper than NumPy on 4-element arrays and gives identical results (see
-:mod:`truckride.damper.base`, "Small-vector fast path").
+For a few dampers (<= 16 in a 1-d float64 array, the corners of a vehicle) the models run on
+Python floats, which is several times cheaper than NumPy on 4-element arrays and gives identical
+results; the choice is made from the inputs' type and size (see :mod:`truckride.damper.base`,
+"Few dampers: float loops").
 """
 
-from truckride.damper.base import Damper, array_paths, fast_paths_enabled
+from truckride.damper.base import Damper
 from truckride.damper.boucwen import BoucWenMRDamper, BoucWenParams
 from truckride.damper.delay import CommandDelay, DelayedDamper
 from truckride.damper.ideal import IdealVariableDamper, OnOffDamper, ViscousDamper
@@ -32,8 +32,6 @@ from truckride.damper.spencer import SpencerMRDamper, SpencerParams
 
 __all__ = [
     "Damper",
-    "array_paths",
-    "fast_paths_enabled",
     "SpencerMRDamper",
     "SpencerParams",
     "BoucWenMRDamper",

@@ -13,22 +13,23 @@ All models accept scalars or arrays (one entry per damper, e.g. the 4 corners of
 the internal state takes the broadcast shape of the first :meth:`Damper.step` after
 :meth:`Damper.reset`.
 
-Small-vector fast path
-----------------------
+Few dampers: float loops
+------------------------
 A truck has 4 dampers and is stepped at 1 kHz, where NumPy's per-call overhead (~0.5 µs a
-ufunc, ~1.5 µs a reduction) costs more than the arithmetic. For 1-d float64 arrays of at
-most :data:`SMALL` entries (and for Python/NumPy float scalars where noted) the models run
-the same formulas, in the same operation order, on Python floats. Models may also offer
+ufunc, ~1.5 µs a reduction) costs more than the arithmetic. The models choose by the type of
+their inputs: for 1-d float64 arrays of at most :data:`SMALL` entries (:func:`small_vector`;
+and for Python/NumPy float scalars where noted) they run the same formulas, in the same
+operation order, on Python floats; anything else takes NumPy. Models may also offer
 ``force_envelope_floats(v, x)`` and ``command_for_force_floats(f, x, xdot)`` on lists of
 floats, which the ECU (:class:`truckride.control.ECU`) chains without building arrays in
-between. ``tests/damper/test_damper_fast_paths.py`` checks every fast path against the
-array path on random states, bit for bit.
+between. ``tests/damper/test_damper_paths.py`` checks the float loops against the NumPy path
+(the same states as one block of more than :data:`SMALL` dampers) bit for bit, and both against
+closed forms.
 """
 
 from __future__ import annotations
 
 import math
-from contextlib import contextmanager
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -37,45 +38,10 @@ from truckride.errors import InputError, UnstableSimulationError
 
 __all__ = ["Damper", "check_dt", "check_command", "as_output", "SMALL", "small_vector",
            "check_command_floats", "check_finite_floats", "saturate", "saturate_float",
-           "ieee_div", "fast_paths_enabled", "array_paths", "float_paths", "state_list"]
+           "ieee_div", "state_list"]
 
 #: Up to this many dampers the per-element float loops beat NumPy (measured ~7x at 4 corners).
 SMALL = 16
-
-_FAST = [True]  # switched off by array_paths() (reference runs, benchmarks)
-
-
-def fast_paths_enabled() -> bool:
-    """Whether the small-vector float paths are in use (True unless inside :func:`array_paths`)."""
-    return _FAST[0]
-
-
-@contextmanager
-def array_paths():
-    """Context in which every damper model and the ECU take their array (NumPy) paths.
-
-    The array paths are the reference the float paths are tested against, and the "before"
-    column of ``benchmarks/bench_control.py``. Not thread-safe (a process-wide switch).
-    """
-    with _fast_paths(False):
-        yield
-
-
-@contextmanager
-def float_paths():
-    """The opposite of :func:`array_paths` (e.g. to step a damper the usual way inside it)."""
-    with _fast_paths(True):
-        yield
-
-
-@contextmanager
-def _fast_paths(on: bool):
-    old = _FAST[0]
-    _FAST[0] = on
-    try:
-        yield
-    finally:
-        _FAST[0] = old
 
 
 @runtime_checkable
@@ -156,11 +122,9 @@ def as_output(f):
 def small_vector(*arrays) -> bool:
     """True when every argument is a 1-d float64 ndarray of one length <= :data:`SMALL`.
 
-    The test the fast paths use to choose the float loops; anything else (scalars, other
+    The test the models use to choose the float loops; anything else (scalars, other
     dtypes, broadcasting shapes, many dampers) takes the array path.
     """
-    if not _FAST[0]:
-        return False
     n = -1
     for a in arrays:
         if type(a) is not np.ndarray or a.ndim != 1 or a.dtype.char != "d":

@@ -216,7 +216,7 @@ class BoucWenMRDamper:
 
     def _step_floats(self, x, xdot, dt, command):
         # step() for a few dampers (1-d float64, n = 2) on Python floats: the same operations
-        # in the same order as the array path (tests/damper/test_damper_fast_paths.py).
+        # in the same order as the array path (tests/damper/test_damper_paths.py).
         p = self.params
         cl = command.tolist()
         check_command_floats(cl, self.command_max, "A")

@@ -25,7 +25,6 @@ from truckride.damper.base import (
     check_command_floats,
     check_dt,
     check_finite_floats,
-    fast_paths_enabled,
     saturate,
     saturate_float,
     small_vector,
@@ -89,7 +88,7 @@ class _Memoryless:
         check_dt(dt)
         if not self.bank and small_vector(xdot, command):
             return np.array(self._forces_floats(xdot.tolist(), command.tolist()))
-        if not self.bank and type(xdot) in _FLOAT and type(command) in _FLOAT and fast_paths_enabled():
+        if not self.bank and type(xdot) in _FLOAT and type(command) in _FLOAT:
             return self._forces_floats([float(xdot)], [float(command)])[0]
         c = self.coefficient(check_command(command, 1.0, "(normalised)"))
         return as_output(c * np.asarray(xdot, dtype=float))

@@ -60,7 +60,6 @@ from truckride.damper.base import (
     check_command,
     check_dt,
     check_finite_floats,
-    fast_paths_enabled,
     saturate,
     saturate_float,
     small_vector,
@@ -248,7 +247,7 @@ class SpencerMRDamper:
             self._z = np.zeros(shape)
             self._u = np.zeros(shape)
         m = max(1, math.ceil(dt / self.max_substep - 1e-9))
-        if self._x.size <= _SCALAR_MAX and self.params.n == 2 and fast_paths_enabled():
+        if self._x.size <= _SCALAR_MAX and self.params.n == 2:
             return as_output(self._step_scalar(x, xdot, dt, v, m))
         if m == 1:
             return as_output(self._substep(x, xdot, dt, v))

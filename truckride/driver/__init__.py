@@ -5,31 +5,18 @@ The pitch-plane truck couples the driver into its own matrices with :func:`patil
 (``M, C, K, b_k, b_c``); :func:`driver_on_seat_ss` is the driver alone on a moving seat.
 """
 
-from truckride.driver.patil import (
-    PATIL_LINKS,
-    SEGMENTS,
-    DriverMatrices,
-    PatilDriver,
-    patil_matrices,
-)
-from truckride.driver.plot import plot_driver_frf
-from truckride.driver.reference import (
-    ReferenceRange,
-    default_reference_ranges,
-    fairley_griffin_range,
-    outside_ranges,
-    read_reference_range,
-    sdof_apparent_mass,
-)
-from truckride.driver.seat_response import (
-    DriverFRF,
-    DriverModes,
-    DriverStateSpace,
-    driver_frf,
-    driver_modes,
-    driver_on_seat_ss,
-    driver_range_report,
-)
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): matplotlib and scipy.linalg
+# load with the function that uses them
+_EXPORTS = {
+    "patil": ("PATIL_LINKS", "SEGMENTS", "DriverMatrices", "PatilDriver", "patil_matrices"),
+    "plot": ("plot_driver_frf",),
+    "reference": ("ReferenceRange", "default_reference_ranges", "fairley_griffin_range", "outside_ranges",
+                  "read_reference_range", "sdof_apparent_mass"),
+    "seat_response": ("DriverFRF", "DriverModes", "DriverStateSpace", "driver_frf", "driver_modes",
+                      "driver_on_seat_ss", "driver_range_report"),
+}
 
 __all__ = [
     "SEGMENTS",
@@ -52,3 +39,5 @@ __all__ = [
     "outside_ranges",
     "plot_driver_frf",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

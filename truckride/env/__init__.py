@@ -17,12 +17,16 @@ Example
 ['body_acc', 'body_vel']
 
 Also here: :class:`GymnasiumEnv` (``truckride/TruckRide-v0`` when gymnasium is installed),
-:class:`VectorRide` (many trucks on ``mujoco.batch``), :class:`LinearPolicy` and
-:func:`policy_plugin` (a learned policy as a truck damper plugin).
+:class:`VectorRide` (many trucks on ``mujoco.batch``), :class:`LinearPolicy` (the learned law,
+:mod:`truckride.control.linear_policy`) and :func:`policy_plugin` (a learned policy as a truck
+damper plugin, :mod:`truckride.truck.semi_active`).
 
-Gymnasium id: gymnasium >= 1.0 no longer reads plugin entry points, so the id is registered when
-this package is imported; ``gymnasium.make("truckride.env:truckride/TruckRide-v0")`` (gymnasium's
-``module:id`` form) imports it for you, in a fresh interpreter too.
+Gymnasium id: gymnasium >= 1.0 reads no plugin entry points, so the id (an entry-point string,
+nothing imported) is registered when this package is imported with gymnasium already imported,
+and when :class:`GymnasiumEnv` is first used; ``truckride.env`` alone never imports gymnasium.
+``gymnasium.make("truckride.env:truckride/TruckRide-v0")`` (gymnasium's ``module:id`` form) imports
+this package for you, in a fresh interpreter too; ``import gymnasium`` before ``truckride.env``
+makes the plain id work as well.
 
 Rendering: nothing here renders, but ``dm_control.mujoco`` picks its OpenGL back-end when first
 imported and, with ``MUJOCO_GL`` unset, tries GLFW, which warns "DISPLAY missing" on a headless
@@ -122,27 +126,37 @@ def __getattr__(name):  # the heavier parts load on first use
     if name == "GymnasiumEnv":
         from truckride.env.gym import GymnasiumEnv
 
+        _register_gymnasium()
         return GymnasiumEnv
     if name == "VectorRide":
         from truckride.env.vector import VectorRide
 
         return VectorRide
-    if name in ("LinearPolicy", "policy_plugin"):
-        from truckride.env import policy
+    if name == "LinearPolicy":
+        from truckride.control.linear_policy import LinearPolicy
 
-        return getattr(policy, name)
+        return LinearPolicy
+    if name == "policy_plugin":
+        from truckride.truck.semi_active import policy_plugin
+
+        return policy_plugin
     raise AttributeError(f"module 'truckride.env' has no attribute {name!r}")
 
 
-def _register_gymnasium() -> None:
-    """Register :data:`GYM_ID` with gymnasium if it is installed (cheap: the entry point is a string)."""
-    try:
-        import gymnasium
-    except ImportError:
-        return
+def _register_gymnasium(*, imported_only: bool = False) -> None:
+    """Register :data:`GYM_ID` with gymnasium if it is installed (the entry point is a string);
+    ``imported_only``: only if gymnasium is imported already (this package's import never imports it)."""
+    gymnasium = sys.modules.get("gymnasium")
+    if gymnasium is None:
+        if imported_only:
+            return
+        try:
+            import gymnasium
+        except ImportError:
+            return
     if GYM_ID not in gymnasium.registry:
         gymnasium.register(id=GYM_ID, entry_point="truckride.env.gym:GymnasiumEnv")
 
 
 _headless_gl()
-_register_gymnasium()
+_register_gymnasium(imported_only=True)

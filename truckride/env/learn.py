@@ -2,7 +2,7 @@
 
 Optimiser: CMA-ES (Hansen 2016; the ``cma`` package), a well-kept derivative-free method that
 copes with the noisy, non-smooth ride objective (clipping makes it piecewise smooth) and needs no
-gradient through MuJoCo.  Search space: θ of :class:`~truckride.env.policy.LinearPolicy`
+gradient through MuJoCo.  Search space: θ of :class:`~truckride.control.linear_policy.LinearPolicy`
 (2 axles × 6 gains), start θ = 0 (the passive damper), σ0 = 0.5.
 
 Objective of a candidate, per generation: its seat vibration total value on ``roads_per_gen``
@@ -32,7 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-from truckride.env.policy import FEATURES, LinearPolicy
+from truckride._validate import positive_int
+from truckride.control.linear_policy import FEATURES, LinearPolicy
 from truckride.errors import InputError
 
 __all__ = ["train", "ride_metrics", "compare", "TRAIN_DEFAULTS", "COMPARE_CONTROLLERS"]
@@ -45,16 +46,15 @@ COMPARE_CONTROLLERS = ("passive", "skyhook", "sh-add", "lqr", "hy-sh-gh", "hy-sh
 
 def ride_metrics(sig, run_in: float, corners) -> dict:
     """Seat a_w x, y, z and a_v [m/s²], dynamic tire load (std/mean, mean over corners) [-] and
-    r.m.s. leaf travel (mean over corners) [m] of a run's signals after ``run_in`` [s]."""
-    from truckride.comfort import weight
+    r.m.s. leaf travel (mean over corners) [m] of a run's signals after ``run_in`` [s]; the seat and
+    the tires judged as ``truckride drive`` judges them (:func:`truckride.truck.metrics.evaluate_drive`)."""
+    from truckride.truck.metrics import evaluate_drive
 
-    ev = sig.after(run_in)
-    aw = {ax: float(np.sqrt(np.mean(weight(ev[f"seat_acc_{ax}"], ev.fs, w) ** 2)))
-          for ax, w in zip("xyz", ("Wd", "Wd", "Wk"), strict=True)}
-    av = math.sqrt(sum(v * v for v in aw.values()))
-    dlc = float(np.mean([np.std(ev[f"tire_{c}_force"]) / np.mean(ev[f"tire_{c}_force"]) for c in corners]))
-    trav = float(np.mean([np.sqrt(np.mean(ev[f"susp_{c}_defl"] ** 2)) for c in corners]))
-    return {"a_w_x": aw["x"], "a_w_y": aw["y"], "a_w_z": aw["z"], "a_v": av, "tire_dlc": dlc, "travel_rms_m": trav}
+    e = evaluate_drive(sig, run_in, segments=False, spectrum=False)
+    dlc = float(np.mean(list(e.tire_dlc(corners).values())))
+    trav = float(np.mean([np.sqrt(np.mean(e.ev[f"susp_{c}_defl"] ** 2)) for c in corners]))
+    return {"a_w_x": float(e.axis("x").a_w), "a_w_y": float(e.axis("y").a_w), "a_w_z": float(e.axis("z").a_w),
+            "a_v": float(e.a_v), "tire_dlc": dlc, "travel_rms_m": trav}
 
 
 def _av_fleet(params, roads, speed, o, thetas, nthread):
@@ -171,8 +171,7 @@ def train(out, *, params="realistic", workers: int = 2, progress=print, **kw) ->
         raise InputError(f"unknown training option(s) {', '.join(bad)}; allowed: {', '.join(TRAIN_DEFAULTS)}")
     o = {**TRAIN_DEFAULTS, **kw}
     _check_options(o)
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise InputError(f"workers must be an integer >= 1, got {workers!r}")
+    positive_int("workers", workers)
     if not isinstance(params, str | VehicleParams):
         raise InputError(f"params must be a parameter-set name, a TOML path or a VehicleParams, got {params!r}")
     p = load_params(params)
@@ -232,10 +231,9 @@ def compare(policy_path, *, params="realistic", classes=("B", "C", "D"), speeds=
         ``rows``: one dict per (controller, class, speed, seed) with :func:`ride_metrics`;
         ``mean``: per controller the mean of each metric and of a_v / a_v(passive).
     """
-    from truckride.env.policy import policy_plugin
     from truckride.env.ride import build_road
     from truckride.params import load_params
-    from truckride.truck.semi_active import make_truck_plugin
+    from truckride.truck.semi_active import make_truck_plugin, policy_plugin
     from truckride.truck.simulate import TruckSimulation
 
     p = load_params(params) if isinstance(params, str) else params

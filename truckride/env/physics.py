@@ -14,7 +14,7 @@ hold over the period.  :meth:`TruckPhysics.step` ``(n)`` runs ``n`` periods, eac
 the passive run bit for bit):
 
 1. damper actuators ← the correction for the held command at the state now
-   (:class:`~truckride.env.dampers.CornerDampers`);
+   (:class:`~truckride.truck.semi_active.CornerDampers`);
 2. ``mj_step(model, data, nsub)``;
 3. tire actuators ← the scheduled road controls of the new instant ``U[k]``;
 4. the ECU's sensor model reads the new instant (noise, latency, integrated velocities), and the
@@ -31,7 +31,7 @@ from dm_control import mujoco as dm_mujoco
 from dm_control.mujoco import wrapper
 
 from truckride.errors import InputError
-from truckride.truck.setup import site_channel
+from truckride.truck.addresses import site_channel
 
 __all__ = ["TruckPhysics", "SENSOR_OBSERVATIONS"]
 
@@ -67,15 +67,14 @@ class TruckPhysics(dm_mujoco.Physics):
     # ------------------------------------------------------------ episode
     def _begin(self) -> None:
         s = self._setup
-        s.reset()
-        s.fancher_begin()
+        s.reset()  # begins the Fancher leaves' state too
         n = s.n_periods(None)[1]
         self.n_periods = n
         hub_x, z, slope = s.road_schedule(n)
         self.road_z = z
         self.U = s.tire_controls(z, slope)
         d = s.data
-        d.ctrl[s.sched_act] = self.U[0]  # = the equilibrium's controls (same road sample)
+        d.ctrl[s.adr.sched_act] = self.U[0]  # = the equilibrium's controls (same road sample)
         self.k = 0
         nc = len(s.corners)
         self.command = np.array(self.dampers.passive_command, dtype=float)
@@ -84,20 +83,20 @@ class TruckPhysics(dm_mujoco.Physics):
         sd = d.sensordata
         st = s.static_sensordata
         self._sd = sd
-        seat = int(s.acc_adr[[site_channel(a) for a in s.acc_sites].index("seat")])
+        seat = int(s.adr.acc_adr[[site_channel(a) for a in s.adr.acc_sites].index("seat")])
         self._seat = slice(seat, seat + 3)
         self._seat0 = st[self._seat].copy()
-        self._defl0 = st[s.defl_adr].copy()
-        self.tire_static = st[s.tire_adr].copy()
-        bz, wz = s.body_z_adr, s.wheel_z_adr
+        self._defl0 = st[s.adr.defl_adr].copy()
+        self.tire_static = st[s.adr.tire_adr].copy()
+        bz, wz = s.adr.body_z_adr, s.adr.wheel_z_adr
         self._bz = np.maximum(bz, 0)
         self._wz = np.maximum(wz, 0)
         self._bz_ok = (bz >= 0).astype(float)
         self._wz_ok = (wz >= 0).astype(float)
         self._bz0 = st[self._bz] * self._bz_ok
         self._wz0 = st[self._wz] * self._wz_ok
-        self._dmp = s.damper_act
-        self._tire_act = s.sched_act
+        self._dmp = s.adr.damper_act
+        self._tire_act = s.adr.sched_act
         self.block_seat = np.zeros((0, 3))
         self.block_tire = np.zeros((0, nc))
         self.block_defl = np.zeros((0, nc))
@@ -106,8 +105,8 @@ class TruckPhysics(dm_mujoco.Physics):
     def _measure(self):
         """The sensor model's reading of the instant now (corners: extension positive)."""
         s, sd = self._setup, self._sd
-        defl = sd[s.defl_adr] - self._defl0
-        rate = sd[s.vel_adr]
+        defl = sd[s.adr.defl_adr] - self._defl0
+        rate = sd[s.adr.vel_adr]
         body = sd[self._bz] * self._bz_ok - self._bz0
         wheel = sd[self._wz] * self._wz_ok - self._wz0
         m = self.sensors.measure(float(self.data.time), body, wheel, -defl, -rate)
@@ -147,16 +146,16 @@ class TruckPhysics(dm_mujoco.Physics):
         dmp, tire_act = self._dmp, self._tire_act
         with self.check_invalid_state():
             for j in range(nstep):
-                defl = sd[s.defl_adr] - self._defl0
-                d.ctrl[dmp] = self.dampers.correction(self.command, defl, sd[s.vel_adr], dt)
+                defl = sd[s.adr.defl_adr] - self._defl0
+                d.ctrl[dmp] = self.dampers.correction(self.command, defl, sd[s.adr.vel_adr], dt)
                 s.step_period(d)  # with the Fancher leaves' friction after every step
                 self.k += 1
                 s.update_lateral(d)  # lateral tire springs from this step's vertical loads (no-op without)
                 d.ctrl[tire_act] = self.U[self.k]
                 self.measured = self._measure()
                 np.subtract(sd[self._seat], self._seat0, out=self.block_seat[j])
-                self.block_tire[j] = sd[s.tire_adr]
-                np.subtract(sd[s.defl_adr], self._defl0, out=self.block_defl[j])
+                self.block_tire[j] = sd[s.adr.tire_adr]
+                np.subtract(sd[s.adr.defl_adr], self._defl0, out=self.block_defl[j])
                 if self.k % 10 == 0:
                     s.check_stable()
         s.check_stable()

@@ -13,8 +13,9 @@ Episode
 
 Action
     The normalised command per corner in [0, 1] (corner order of the truck, ``front_L, front_R,
-    rear_L, rear_R``), mapped onto the damper's envelope (:mod:`truckride.env.dampers`), so the
-    semi-active constraint holds by construction; held for ``action_repeat`` control periods.
+    rear_L, rear_R``), mapped onto the damper's envelope
+    (:class:`truckride.truck.semi_active.CornerDampers`), so the semi-active constraint holds by
+    construction; held for ``action_repeat`` control periods.
     :attr:`Ride.passive_action` is the command equal to the built-in passive damper.
 
 Observation
@@ -51,11 +52,12 @@ from dm_control.suite import base
 from dm_env import specs
 
 from truckride._validate import in_range, non_negative, positive
-from truckride.env.dampers import CornerDampers
+from truckride.comfort.streaming import StreamingSos
 from truckride.env.physics import SENSOR_OBSERVATIONS
 from truckride.errors import InputError
+from truckride.truck.semi_active import CornerDampers
 
-__all__ = ["Ride", "RIDE_DEFAULTS", "build_road", "StreamingSos", "check_random", "check_episode_size",
+__all__ = ["Ride", "RIDE_DEFAULTS", "build_road", "check_random", "check_episode_size",
            "MAX_SPEED", "MAX_EPISODE_BYTES"]
 
 #: Task arguments of ``ride`` and their defaults (SI: speeds in m/s, times in s, lengths in m).
@@ -120,60 +122,6 @@ def _timestep(params, control_period: float) -> float:
     if key not in _TIMESTEPS:
         _TIMESTEPS[key] = choose_timestep(params, BuildOptions(), control_period).timestep
     return _TIMESTEPS[key]
-
-
-class StreamingSos:
-    """A second-order-section filter fed a few samples at a time, its state carried (DF-II transposed).
-
-    :func:`scipy.signal.sosfilt` with ``zi`` costs ~0.3 ms a call whatever the block; at the 1 kHz
-    agent rate a block is one sample, so short blocks run here on Python floats, in the same
-    operation order as scipy's kernel (agreement tested to round-off), long ones go to ``sosfilt``.
-
-    Parameters
-    ----------
-    sos : ndarray, shape (n_sections, 6)
-    n_channels : int
-    """
-
-    def __init__(self, sos, n_channels: int):
-        self.sos = np.asarray(sos, dtype=float)
-        self._c = [tuple(float(v) for v in row[[0, 1, 2, 4, 5]]) for row in self.sos]
-        self.n = int(n_channels)
-        self.reset()
-
-    def reset(self) -> None:
-        """Zero state (a filter switched on at rest)."""
-        self.zi = np.zeros((self.sos.shape[0], 2, self.n))  # sosfilt's layout for axis=0
-        self._z = [[[0.0, 0.0] for _ in self._c] for _ in range(self.n)]
-        self._in_py = True
-
-    def __call__(self, x) -> np.ndarray:
-        """Filter ``x`` of shape (n_samples, n_channels); returns the same shape."""
-        import scipy.signal
-
-        x = np.asarray(x, dtype=float)
-        if x.shape[0] > 8:
-            if self._in_py:
-                self.zi = np.array([[z[i] for z in self._z] for i in range(len(self._c))]).transpose(0, 2, 1)
-                self._in_py = False
-            y, self.zi = scipy.signal.sosfilt(self.sos, x, axis=0, zi=self.zi)
-            return y
-        if not self._in_py:
-            self._z = [[list(map(float, self.zi[i, :, ch])) for i in range(len(self._c))] for ch in range(self.n)]
-            self._in_py = True
-        out = np.empty_like(x)
-        rows = x.tolist()
-        for j, row in enumerate(rows):
-            for ch in range(self.n):
-                v = row[ch]
-                zs = self._z[ch]
-                for (b0, b1, b2, a1, a2), z in zip(self._c, zs, strict=True):
-                    y = b0 * v + z[0]
-                    z[0] = b1 * v - a1 * y + z[1]
-                    z[1] = b2 * v - a2 * y
-                    v = y
-                out[j, ch] = v
-        return out
 
 
 def build_road(params, road_class: str, speed: float, duration: float, seed: int):
@@ -280,8 +228,8 @@ class Ride(base.Task):
 
         self._sos_d = weighting_sos("Wd", fs)
         self._sos_k = weighting_sos("Wk", fs)
-        self._filt_d = StreamingSos(self._sos_d, 2)
-        self._filt_k = StreamingSos(self._sos_k, 1)
+        self._filt_d = StreamingSos(self._sos_d, 2, axis=0)
+        self._filt_k = StreamingSos(self._sos_k, 1, axis=0)
         self.scenario = None
         self._reward = 0.0
 

@@ -19,10 +19,12 @@ import collections
 
 import numpy as np
 
+from truckride._validate import positive_int
+from truckride.comfort.streaming import StreamingSos
 from truckride.env.physics import SENSOR_OBSERVATIONS
-from truckride.env.ride import Ride, StreamingSos
+from truckride.env.ride import Ride
 from truckride.errors import InputError
-from truckride.truck.setup import site_channel
+from truckride.truck.addresses import site_channel
 
 __all__ = ["VectorRide"]
 
@@ -40,10 +42,8 @@ class VectorRide:
     """
 
     def __init__(self, n_envs: int, task_kwargs: dict | None = None, *, nthread: int = 2):
-        if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
-            raise InputError(f"n_envs must be an integer >= 1, got {n_envs!r}")
-        if isinstance(nthread, bool) or not isinstance(nthread, int) or nthread < 1:
-            raise InputError(f"nthread must be an integer >= 1, got {nthread!r}")
+        positive_int("n_envs", n_envs)
+        positive_int("nthread", nthread)
         self.n_envs, self.nthread = n_envs, nthread
         self.task = Ride(**dict(task_kwargs or {}))
         self.corners = self.task.corners
@@ -61,7 +61,7 @@ class VectorRide:
         """
         from mujoco.batch import Batch
 
-        from truckride.env.dampers import CornerDampers
+        from truckride.truck.semi_active import CornerDampers
 
         t = self.task
         if scenarios is None:
@@ -92,26 +92,24 @@ class VectorRide:
         b.bind("time")[:] = 0.0
         self.batch = b
         self._ctrl, self._sd = b.bind("ctrl"), b.bind("sensordata")
-        # the load-scaled tire springs follow each truck's vertical loads every period (TruckSetup.lateral_step)
+        # the load-scaled tire springs follow each truck's vertical loads every period (TruckSetup.springs)
         self._lat = (b.bind("actuator_force"), b.bind("actuator_length"), b.bind("qpos")) if s0.load_scaled else None
-        # Fancher leaves: each truck's friction after every physics step (TruckSetup.fancher_step)
-        self._ten = b.bind("ten_length") if s0.fancher is not None else None
-        self._qvel = b.bind("qvel") if s0.fancher is not None else None
-        for s in self.setups:
-            s.fancher_begin()
+        # Fancher leaves: each truck's friction after every physics step (TruckSetup.leaves, begun by each reset)
+        self._ten = b.bind("ten_length") if s0.leaves is not None else None
+        self._qvel = b.bind("qvel") if s0.leaves is not None else None
         nc = len(self.corners)
-        self._ctrl[:, s0.sched_act] = self.U[:, 0]
+        self._ctrl[:, s0.adr.sched_act] = self.U[:, 0]
         st = np.array([s.static_sensordata for s in self.setups])
         self._static = st
-        seat = int(s0.acc_adr[[site_channel(a) for a in s0.acc_sites].index("seat")])
+        seat = int(s0.adr.acc_adr[[site_channel(a) for a in s0.adr.acc_sites].index("seat")])
         self._seat = slice(seat, seat + 3)
         self.dampers = CornerDampers(t.params, self.corners * self.n_envs, t.damper_kind, t.envelope)
         self.sensors = t._make_sensors(scen[0]["sensor_seed"])
         self.sensors.reset(self.n_envs * nc, s0.control_period)
         self.command = self.passive_action.copy()
-        self._filt_d = StreamingSos(t._sos_d, 2 * self.n_envs)
-        self._filt_k = StreamingSos(t._sos_k, self.n_envs)
-        self._f0 = st[:, s0.tire_adr]
+        self._filt_d = StreamingSos(t._sos_d, 2 * self.n_envs, axis=0)
+        self._filt_k = StreamingSos(t._sos_k, self.n_envs, axis=0)
+        self._f0 = st[:, s0.adr.tire_adr]
         self.measured = self._measure()
         return self._obs()
 
@@ -136,11 +134,11 @@ class VectorRide:
 
     def _measure(self):
         s0, sd, st = self.setups[0], np.array(self._sd), self._static
-        defl = (sd[:, s0.defl_adr] - st[:, s0.defl_adr]).ravel()
-        rate = sd[:, s0.vel_adr].ravel()
-        bz, wz = np.maximum(s0.body_z_adr, 0), np.maximum(s0.wheel_z_adr, 0)
-        body = ((sd[:, bz] - st[:, bz]) * (s0.body_z_adr >= 0)).ravel()
-        wheel = ((sd[:, wz] - st[:, wz]) * (s0.wheel_z_adr >= 0)).ravel()
+        defl = (sd[:, s0.adr.defl_adr] - st[:, s0.adr.defl_adr]).ravel()
+        rate = sd[:, s0.adr.vel_adr].ravel()
+        bz, wz = np.maximum(s0.adr.body_z_adr, 0), np.maximum(s0.adr.wheel_z_adr, 0)
+        body = ((sd[:, bz] - st[:, bz]) * (s0.adr.body_z_adr >= 0)).ravel()
+        wheel = ((sd[:, wz] - st[:, wz]) * (s0.adr.wheel_z_adr >= 0)).ravel()
         return self.sensors.measure(self.k * s0.control_period, body, wheel, -defl, -rate)
 
     def _obs(self):
@@ -161,13 +159,13 @@ class VectorRide:
         nstep = min(t.action_repeat, self.n_periods - self.k)
         u = a.ravel()
         ctrl, sd, st = self._ctrl, self._sd, self._static
-        dmp, tire = s0.damper_act, s0.sched_act
+        dmp, tire = s0.adr.damper_act, s0.adr.sched_act
         seat = np.empty((nstep, self.n_envs, 3))
         tire_f = np.empty((nstep, self.n_envs, len(self.corners)))
         defl_b = np.empty_like(tire_f)
         for j in range(nstep):
-            defl = sd[:, s0.defl_adr] - st[:, s0.defl_adr]
-            ctrl[:, dmp] = self.dampers.correction(u, defl.ravel(), sd[:, s0.vel_adr].ravel(),
+            defl = sd[:, s0.adr.defl_adr] - st[:, s0.adr.defl_adr]
+            ctrl[:, dmp] = self.dampers.correction(u, defl.ravel(), sd[:, s0.adr.vel_adr].ravel(),
                                                    s0.control_period).reshape(shape)
             if self._ten is None:
                 self.batch.step(nstep=s0.nsub)
@@ -175,17 +173,17 @@ class VectorRide:
                 for _ in range(s0.nsub):
                     self.batch.step(nstep=1)
                     for i, s in enumerate(self.setups):
-                        s.fancher_step(self._ten[i], ctrl[i], self._qvel[i])
+                        s.leaves.step(self._ten[i], ctrl[i], self._qvel[i])
             self.k += 1
             if self._lat is not None:
                 af, al, qp = self._lat
                 for i, s in enumerate(self.setups):
-                    s.lateral_step(af[i], al[i], ctrl[i], qp[i], s.model.dof_damping)
+                    s.springs.step(af[i], al[i], ctrl[i], qp[i], s.model.dof_damping)
             ctrl[:, tire] = self.U[:, self.k]
             self.measured = self._measure()
             seat[j] = sd[:, self._seat] - st[:, self._seat]
-            tire_f[j] = sd[:, s0.tire_adr]
-            defl_b[j] = sd[:, s0.defl_adr] - st[:, s0.defl_adr]
+            tire_f[j] = sd[:, s0.adr.tire_adr]
+            defl_b[j] = sd[:, s0.adr.defl_adr] - st[:, s0.adr.defl_adr]
         for i in range(self.n_envs):
             err = self.batch.error(i)
             if err:

@@ -1,7 +1,7 @@
 """Campaign runs that share a model, stepped together on the batch engine (``--engine batch``).
 
 The runner (:mod:`truckride.experiments.runner`) hands a worker process either one run
-(:func:`~truckride.experiments.runner.execute`, the serial path) or a **group** of truck runs
+(:func:`~truckride.experiments.execute.execute`, the serial path) or a **group** of truck runs
 (:func:`execute_group`), which it steps as one :func:`truckride.truck.engines.batch.run_batch_setups`
 call on ``nthread`` MuJoCo threads. Every row of a group equals the row its serial run gives, bit
 for bit, on every metric column (``tests/experiments/test_experiments_batching.py``); only
@@ -60,12 +60,13 @@ _FREE = ("road", "road_sha256", "seed", "speed", "run_in")
 
 def check_engine(engine: str, threads=None) -> None:
     """Refuse an unknown engine or a bad thread count (InputError, one line)."""
+    from truckride._validate import positive_int
     from truckride.errors import InputError
 
     if engine not in ENGINES:
         raise InputError(f"unknown engine {engine!r}; allowed: {', '.join(ENGINES)}")
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
-        raise InputError(f"threads must be an integer >= 1, got {threads!r}")
+    if threads is not None:
+        positive_int("threads", threads)
 
 
 def group_key(spec: dict) -> str | None:
@@ -119,9 +120,9 @@ class _TruckSummary:
 
 def _fleet_columns(setups):
     """Per truck, the fleet plugin's column of each of its corners (truck corner order)."""
-    from truckride.truck.engines.batch import _Fleet  # the engine's own axle-major order
+    from truckride.truck.engines.fleet import FleetIndex  # the engine's own axle-major order
 
-    f = _Fleet(setups)
+    f = FleetIndex(setups)
     col = {(int(t), int(c)): j for j, (t, c) in enumerate(zip(f.truck, f.corner, strict=True))}
     return [[col[(i, c)] for c in range(f.nc)] for i in range(f.ns)]
 
@@ -151,11 +152,11 @@ def _run_batch(specs, members, nthread, want_signals):
 
 def execute_group(canonicals, want_signals: bool = False, nthread: int = 1) -> list:
     """Run the truck specs ``canonicals`` (canonical JSON) together; one ``(row, npz bytes or None)``
-    each, in order, as :func:`~truckride.experiments.runner.execute` gives them (module docstring).
+    each, in order, as :func:`~truckride.experiments.execute.execute` gives them (module docstring).
     Never raises for a failing run."""
     from truckride.errors import UnstableSimulationError
+    from truckride.experiments.execute import execute, one_line, row
     from truckride.experiments.models import param_space, truck_prepare
-    from truckride.experiments.runner import _one_line, _row, execute
 
     specs = [json.loads(c) for c in canonicals]
     results = [None] * len(specs)
@@ -179,17 +180,17 @@ def execute_group(canonicals, want_signals: bool = False, nthread: int = 1) -> l
         try:
             done = _run_batch(specs, members, nthread, want_signals)
         except UnstableSimulationError as exc:  # it names only the first: each run on its own (module docstring)
-            why = f"unstable in a batch of {len(members)} ({_one_line(exc)}): run on its own"
+            why = f"unstable in a batch of {len(members)} ({one_line(exc)}): run on its own"
             for i, _, _ in members:
-                row, blob = execute(canonicals[i], want_signals)
-                results[i] = ({**row, "batch_fallback": why}, blob)
+                alone, blob = execute(canonicals[i], want_signals)
+                results[i] = ({**alone, "batch_fallback": why}, blob)
             continue
         except Exception as exc:  # noqa: BLE001 - a fault of the batch engine: every run says so, none hides it
-            why = f"batch engine failed ({_one_line(exc)}); rerun with --engine serial"
+            why = f"batch engine failed ({one_line(exc)}); rerun with --engine serial"
             for i, _, _ in members:
-                results[i] = _row({"status": "failed", "error": why}, None, time.perf_counter() - t1)
+                results[i] = row({"status": "failed", "error": why}, None, time.perf_counter() - t1)
             continue
         share = (time.perf_counter() - t1) / len(members)  # wall_s: own set-up + an equal share of the batch
         for i, (metrics, sig) in done.items():
-            results[i] = _row(metrics, sig, prep[i] + share)
+            results[i] = row(metrics, sig, prep[i] + share)
     return results

@@ -11,9 +11,9 @@ the same calls — the road and the truck through the CLI's own :func:`truckride
    (:class:`truckride.truck.simulate.TruckSimulation`) and, with a controller, the semi-active
    plugin (:func:`truckride.truck.semi_active.make_truck_plugin`); then the caller runs
    ``sim.run(meta=prepared.meta, plugin=prepared.plugin)``;
-3. :func:`evaluate_drive`: after the run-in, ISO 2631-1 at the seat in x, y, z (Wd, Wd, Wk;
-   :func:`truckride.comfort.evaluate`), the vibration total value, and the vertical a_w (Wk) of
-   every body segment and frame station;
+3. :func:`~truckride.truck.metrics.evaluate_drive` (the one judgement of a drive, also the CLI's):
+   after the run-in, ISO 2631-1 at the seat in x, y, z (Wd, Wd, Wk; :func:`truckride.comfort.evaluate`),
+   the vibration total value, and the vertical a_w (Wk) of every body segment and frame station;
 4. :func:`drive_metrics`: the flat dict of numbers a campaign stores (the result store's columns).
 
 Column names (SI): ``seat_{x,y,z}_a_w``, ``seat_a_v`` [m/s²]; ``seat_{x,y,z}_vdv`` [m/s^1.75];
@@ -34,13 +34,10 @@ from pathlib import Path
 import numpy as np
 
 from truckride.truck.drive import ROAD_CELL_Y, ROAD_DX, ROAD_MARGIN  # the CLI's road sizing
+from truckride.truck.metrics import SEAT, DriveEvaluation, evaluate_drive, segment_channels
 
 __all__ = ["SEAT", "PreparedDrive", "DriveEvaluation", "make_road", "prepare_drive", "evaluate_drive",
            "segment_channels", "drive_metrics", "ROAD_DX", "ROAD_CELL_Y", "ROAD_MARGIN"]
-
-#: Seat channels and their ISO 2631-1 axes.
-SEAT = {"seat_acc_x": "x", "seat_acc_y": "y", "seat_acc_z": "z"}
-_DRIVER_SEGMENTS = ("driver_pelvis", "driver_torso", "driver_head", "cab_floor")
 
 
 @dataclass
@@ -70,28 +67,6 @@ class PreparedDrive:
     meta: dict
     road_class: str | None
     options: object
-
-
-@dataclass
-class DriveEvaluation:
-    """ISO 2631-1 judgement of a drive after its run-in.
-
-    Attributes
-    ----------
-    ev : truckride.signals.Signals
-        The signals after the run-in.
-    seat : dict of str -> ComfortReport
-        ``seat_acc_x``, ``seat_acc_y``, ``seat_acc_z``.
-    a_v : float
-        Vibration total value of the seat [m/s²] (ISO 2631-1 eq. 10, comfort k factors).
-    segments : dict of str -> ComfortReport
-        ``<segment>_acc_z`` → vertical (Wk) report of each body segment and frame station.
-    """
-
-    ev: object
-    seat: dict
-    a_v: float
-    segments: dict
 
 
 def is_road_file(road) -> bool:
@@ -216,42 +191,6 @@ def prepare_drive(params, road="C", *, speed: float, duration: float, seed: int 
     return PreparedDrive(sim, plugin, prof, used, meta, road_class, opts)
 
 
-def segment_channels(sig, params=None) -> list[str]:
-    """The vertical acceleration channels judged per body segment: the driver's pelvis, torso and
-    head, the cab floor (where there is a cab), then the frame stations front to rear
-    (``frame_<axle>`` at the axles, ``frame_mid`` at half the frame length; channel order when
-    ``params`` is not given)."""
-    names = set(sig.names)
-    out = [f"{s}_acc_z" for s in _DRIVER_SEGMENTS if f"{s}_acc_z" in names]
-    frame = [n for n in sig.names if n.startswith("frame_") and n.endswith("_acc_z")]
-    if params is not None:
-        x = {f"frame_{a.name}_acc_z": a.x for a in params.axles} | {"frame_mid_acc_z": params.frame.length / 2}
-        frame.sort(key=lambda n: x.get(n, np.inf))
-    return out + frame
-
-
-def evaluate_drive(sig, run_in: float, params=None) -> DriveEvaluation:
-    """ISO 2631-1 of a drive after ``run_in`` [s], with the calls of ``truckride drive``.
-
-    Parameters
-    ----------
-    sig : truckride.signals.Signals
-        What :meth:`TruckSimulation.run` returned.
-    run_in : float
-        Seconds skipped before evaluating [s].
-    params : truckride.params.VehicleParams, optional
-        Orders the frame stations front to rear (:func:`segment_channels`).
-    """
-    from truckride.comfort import evaluate, total_value
-
-    ev = sig.after(run_in)
-    seat = {ch: evaluate(ev[ch], ev.fs, axis=ax, location="seat") for ch, ax in SEAT.items()}
-    av = total_value(list(seat.values()))
-    segs = {ch: evaluate(ev[ch], ev.fs, axis="z", location="seat", spectrum=False)
-            for ch in segment_channels(sig, params)}
-    return DriveEvaluation(ev, seat, av, segs)
-
-
 def drive_metrics(sig, run_in: float, corners, *, params=None, plugin=None, evaluation=None) -> dict:
     """The numbers of one drive as the result store's columns (module docstring), floats in SI.
 
@@ -266,49 +205,43 @@ def drive_metrics(sig, run_in: float, corners, *, params=None, plugin=None, eval
         Orders the frame stations (:func:`segment_channels`).
     plugin : SemiActivePlugin, optional
         Adds ``clipped_share``.
-    evaluation : DriveEvaluation, optional
-        Reuse an :func:`evaluate_drive` result instead of evaluating again.
+    evaluation : truckride.truck.metrics.DriveEvaluation, optional
+        Reuse an :func:`~truckride.truck.metrics.evaluate_drive` result instead of evaluating again.
 
     Returns
     -------
     dict of str -> float
     """
     e = evaluation if evaluation is not None else evaluate_drive(sig, run_in, params)
-    ev = e.ev
+    seat = [e.axis(ax) for ax in "xyz"]
     out = {}
-    for ax, r in zip("xyz", e.seat.values(), strict=True):
+    for ax, r in zip("xyz", seat, strict=True):
         out[f"seat_{ax}_a_w"] = float(r.a_w)
     out["seat_a_v"] = float(e.a_v)
-    for ax, r in zip("xyz", e.seat.values(), strict=True):
+    for ax, r in zip("xyz", seat, strict=True):
         out[f"seat_{ax}_vdv"] = float(r.vdv)
-    for ax, r in zip("xyz", e.seat.values(), strict=True):
+    for ax, r in zip("xyz", seat, strict=True):
         out[f"seat_{ax}_mtvv"] = float(r.mtvv)
-    for ax, r in zip("xyz", e.seat.values(), strict=True):
+    for ax, r in zip("xyz", seat, strict=True):
         out[f"seat_{ax}_crest"] = float(r.crest_factor)
     for ch, r in e.segments.items():
         out[ch.replace("_acc_z", "_z_a_w")] = float(r.a_w)
-    dlc, lift, travel = [], [], []
+    dlc, lift, travel = e.tire_dlc(corners), e.tire_liftoff(corners), e.travel_peak(corners)
     for c in corners:
-        f = ev[f"tire_{c}_force"]
-        out[f"tire_{c}_dlc"] = float(np.std(f) / np.mean(f))
-        out[f"tire_{c}_liftoff"] = float(np.mean(f <= 0.0))
-        dlc.append(out[f"tire_{c}_dlc"])
-        lift.append(out[f"tire_{c}_liftoff"])
+        out[f"tire_{c}_dlc"] = dlc[c]
+        out[f"tire_{c}_liftoff"] = lift[c]
     for c in corners:
-        out[f"susp_{c}_travel_peak"] = float(np.max(np.abs(ev[f"susp_{c}_defl"])))
-        travel.append(out[f"susp_{c}_travel_peak"])
-    out["tire_dlc_max"] = max(dlc)
-    out["tire_liftoff_max"] = max(lift)
-    out["travel_peak"] = max(travel)
+        out[f"susp_{c}_travel_peak"] = travel[c]
+    out["tire_dlc_max"] = max(dlc.values())
+    out["tire_liftoff_max"] = max(lift.values())
+    out["travel_peak"] = max(travel.values())
     if isinstance(sig.meta.get("timestep"), float):
         out["timestep_used"] = float(sig.meta["timestep"])
     if plugin is not None and hasattr(plugin, "summary"):
         s = plugin.summary()
         out["clipped_share"] = float(np.mean([v["clipped_share"] for v in s.values()]))
     # ISO 2631-5:2004 daily dose over 8 h, as `truckride drive` reports it (its default --exposure-hours)
-    from truckride.comfort.iso2631_5 import shock_dose
-
-    dose = shock_dose(ev["seat_acc_x"], ev["seat_acc_y"], ev["seat_acc_z"], ev.fs, exposure_time=8 * 3600.0)
+    dose = e.shock_dose(exposure_time=8 * 3600.0)
     out["seat_s_ed"] = float(dose.s_ed)
     out["seat_r_factor"] = float(dose.r)
     return out

@@ -2,9 +2,9 @@
 
 Each model names its **settings** (the values every run has: road, speed, seed ...; each can be
 fixed in ``[experiment]`` or varied in ``[factors]``), the parameter set its dotted paths go into
-(:mod:`truckride.experiments.paths`), and one function that turns a resolved run spec into the
+(:mod:`truckride.params.paths`), and one function that turns a resolved run spec into the
 row's numbers. Speeds are km/h in campaign files and the store (the only km/h), converted once
-here with the CLI's factor (:data:`truckride.cli._common.KMH`, so a run is bit-identical to
+here with the CLI's factor (:data:`truckride.units.KMH`, so a run is bit-identical to
 ``truckride drive``).
 
 ========================  ==================================================================
@@ -148,7 +148,7 @@ def _controller(v):
         # the run spec through its path (edit the file under another name to get new runs)
         from pathlib import Path
 
-        from truckride.env.policy import LinearPolicy
+        from truckride.control.linear_policy import LinearPolicy
 
         if not v[len("policy:"):].strip():  # Path("") is the current folder: say what is missing instead
             raise InputError(f"controller {v!r} names no file; allowed: policy:FILE (a policy JSON of truckride learn)")
@@ -156,7 +156,7 @@ def _controller(v):
         LinearPolicy.load(path)
         return f"policy:{path.resolve()}"
     if v not in names:
-        from truckride.experiments.paths import nearest
+        from truckride.params.paths import nearest
 
         near = nearest(v, names)
         raise InputError(f"unknown controller {v!r}; nearest: {', '.join(near)} (all: {', '.join(names)}, "
@@ -181,9 +181,7 @@ def _tire(v):
 
 
 def _segments(v):
-    from truckride.cli.truck import (
-        MAX_SEGMENTS,  # drive's limit: each segment adds bodies and joints
-    )
+    from truckride.truck.drive import MAX_SEGMENTS  # drive's limit
 
     if not 1 <= v <= MAX_SEGMENTS:
         raise InputError(f"segments must be an integer from 1 to {MAX_SEGMENTS}, got {v}")
@@ -198,8 +196,8 @@ def _params_setting(default, what):
 def truck_prepare(spec: dict, params, *, timestep: float | None = None):
     """The :class:`~truckride.experiments.drive.PreparedDrive` of a truck run spec (``timestep``:
     a smaller step for the half-step fallback; default the spec's)."""
-    from truckride.cli._common import KMH
     from truckride.experiments.drive import prepare_drive
+    from truckride.units import KMH
 
     ctrl = spec["controller"]
     return prepare_drive(params, spec["road"], speed=spec["speed"] * KMH, duration=spec["duration"],
@@ -212,13 +210,13 @@ def truck_prepare(spec: dict, params, *, timestep: float | None = None):
 
 def _truck_check(spec: dict, params) -> None:
     """What ``truckride drive`` refuses before it runs, for one truck run spec (InputError, one line):
-    the duration (at most drive's :data:`~truckride.cli.truck.MAX_DURATION`, and the record it holds
+    the duration (at most drive's :data:`~truckride.truck.drive.MAX_DURATION`, and the record it holds
     in memory), the run-in (an evaluated span of at least
-    :data:`~truckride.cli.truck.MIN_EVALUATED`), an explicit time step (its range, a divisor of the
+    :data:`~truckride.truck.drive.MIN_EVALUATED`), an explicit time step (its range, a divisor of the
     control period, linearly stable: :func:`truckride.truck.timestep.check_timestep`, as the build
     calls it) and the tandem cams of a ``cam`` tire (none larger than its tire)."""
-    from truckride.cli import truck as drive_cli
-    from truckride.cli._common import check_size
+    from truckride._memory import check_size
+    from truckride.truck import drive as drive_cli
 
     d, run_in = spec["duration"], spec["run_in"]
     if not 0 < d <= drive_cli.MAX_DURATION:
@@ -227,7 +225,7 @@ def _truck_check(spec: dict, params) -> None:
         raise InputError(f"run_in = {run_in:g} s is not allowed with duration = {d:g} s; allowed: 0 to duration - "
                          f"{drive_cli.MIN_EVALUATED:g} s (the evaluated span is at least {drive_cli.MIN_EVALUATED:g} s)")
     # a campaign run holds its whole record (it is never streamed), as drive does up to its STREAM_ABOVE
-    check_size(f"duration = {d:g} s (recorded at 1 kHz)", d * 1000 * drive_cli._BYTES_PER_STEP)
+    check_size(f"duration = {d:g} s (recorded at 1 kHz)", d * 1000 * drive_cli.BYTES_PER_STEP)
     from truckride.truck.options import BuildOptions
 
     opts = BuildOptions(n_segments=spec["segments"], timestep=spec.get("timestep"))
@@ -282,9 +280,9 @@ def _truck_evaluate(spec: dict, params, want_signals: bool):
 
 
 def _quarter_car_evaluate(spec: dict, params, want_signals: bool):
-    from truckride.cli._common import KMH
     from truckride.modal import build_quarter_car
     from truckride.modal.spectral import spectral_comfort
+    from truckride.units import KMH
 
     model = build_quarter_car(params)
     r = spectral_comfort(model, spec["speed"] * KMH, road_class=spec["road"],
@@ -302,8 +300,8 @@ def _rig_check(spec: dict, params) -> None:
     """The rig's limits before any run (InputError, one line): the step rate of ``truckride rig-psd``
     (--fs 1000 to 100 000 Hz), at least two input periods (half of them are analysed), at most an hour
     simulated, and the record's memory."""
-    from truckride.cli import rig as rig_cli
-    from truckride.cli._common import check_size
+    from truckride._memory import check_size
+    from truckride.rig.model import BYTES_PER_STEP
 
     fs, f, cycles = spec["fs"], spec["frequency"], spec["cycles"]
     if not 1000.0 <= fs <= 100_000.0:
@@ -314,7 +312,7 @@ def _rig_check(spec: dict, params) -> None:
         raise InputError(f"cycles = {cycles:g} is not allowed at frequency = {f:g} Hz; allowed: 2 to {3600.0 * f:g} "
                          "(the last half is analysed; at most 3600 s simulated)")
     check_size(f"cycles = {cycles:g} at frequency = {f:g} Hz and fs = {fs:g} Hz",
-               cycles / f * fs * rig_cli._BYTES_PER_STEP)
+               cycles / f * fs * BYTES_PER_STEP)
 
 
 def _rig_evaluate(spec: dict, params, want_signals: bool):
@@ -474,7 +472,9 @@ def resolve_params(model: str, value: str, base_dir: Path | None = None) -> tupl
     """(``params`` as the spec keeps it, sha256 of the set's TOML text).
 
     A built-in name stays a name; a file becomes its absolute path (relative paths are taken from
-    ``base_dir``, the campaign file's folder). The hash puts the set's content into the run id.
+    ``base_dir``, the campaign file's folder). The hash puts the set's content into the run id: a
+    file's own bytes, and for a vehicle or quarter-car file with ``base =`` those of its bases too
+    (:func:`_params_sha256`), so editing a base file changes the runs of the files built on it.
     """
     sets = builtin_sets(model)
     if value in sets:
@@ -490,7 +490,18 @@ def resolve_params(model: str, value: str, base_dir: Path | None = None) -> tupl
             raise InputError(f"parameter file {str(path)!r} does not exist")
         path = path.resolve()
         name = str(path)
-    return name, hashlib.sha256(path.read_bytes()).hexdigest()
+    return name, _params_sha256(model, path)
+
+
+def _params_sha256(model: str, path: Path) -> str:
+    """sha256 of a parameter file: its bytes; a vehicle or quarter-car file with ``base =``, the
+    digest of it and its chain of bases (:func:`truckride.params.io.set_sha256`; the same as the
+    bytes' for a file without base, so existing run ids stay)."""
+    if model in ("truck", "quarter_car"):
+        from truckride.params.io import set_sha256
+
+        return set_sha256(path, builtin_sets(model))
+    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 @functools.lru_cache(maxsize=32)
@@ -501,7 +512,7 @@ def load_base_params(model: str, params: str, sha256: str | None = None):
     sets = builtin_sets(model)
     path = Path(sets[params]) if params in sets else Path(params)
     if sha256 is not None and path.is_file():
-        now = hashlib.sha256(path.read_bytes()).hexdigest()
+        now = _params_sha256(model, path)
         if now != sha256:
             raise InputError(f"parameter file {str(path)!r} changed since the campaign was resolved "
                              f"(sha256 {now[:12]} != {sha256[:12]})")
@@ -510,8 +521,8 @@ def load_base_params(model: str, params: str, sha256: str | None = None):
 
 @functools.lru_cache(maxsize=32)
 def param_space(model: str, params: str, sha256: str | None = None):
-    """:class:`~truckride.experiments.paths.ParamSpace` of a base set (cached per process)."""
-    from truckride.experiments.paths import ParamSpace
+    """:class:`~truckride.params.paths.ParamSpace` of a base set (cached per process)."""
+    from truckride.params.paths import ParamSpace
 
     m = get_model(model)
     base = load_base_params(model, params, sha256)

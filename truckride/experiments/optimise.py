@@ -40,6 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
+from truckride._validate import positive_int
 from truckride.errors import InputError
 
 __all__ = ["OptimiseSpec", "parse_optimise", "optimise", "METHODS", "FAILED"]
@@ -314,9 +315,7 @@ def optimise(campaign, out, *, workers: int | None = None, backend: str = "local
     if not isinstance(campaign, Campaign):
         campaign = load_campaign(campaign)
     spec = parse_optimise(campaign)
-    workers = default_workers() if workers is None else int(workers)
-    if workers < 1:
-        raise InputError(f"workers must be an integer >= 1, got {workers}")
+    workers = default_workers() if workers is None else positive_int("workers", int(workers))
     # counted before they are made: 8e8 conditions must be refused by their number, not by memory
     n_cond = campaign.planned_runs() if campaign.factors else 1
     if n_cond * spec.budget > 100_000:

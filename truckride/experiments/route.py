@@ -67,6 +67,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from truckride.errors import InputError, UnstableSimulationError
+from truckride.truck.drive import ROAD_CELL_Y, ROAD_DX, ROAD_MARGIN  # drive's road
+from truckride.units import KMH
 
 __all__ = [
     "ROUTE_KEYS",
@@ -104,13 +106,7 @@ SEGMENT_KEYS = {
 }
 _TABLES = ("route", "segment")
 MAX_SEED = 2**32 - 1  #: the largest road seed, as ``truckride drive --seed`` (NumPy's SeedSequence words)
-KMH = 1.0 / 3.6  # m/s per km/h
 SEAT_AXES = ("x", "y", "z")
-# Road and heightfield as `truckride drive` builds them (truckride/cli/truck.py), so a segment
-# is the same drive as `truckride drive` on that road, speed and seed.
-ROAD_DX = 0.05  # m
-HFIELD_CELL_Y = 0.25  # m
-HFIELD_MARGIN = 4.0  # m
 
 
 @dataclass(frozen=True)
@@ -238,11 +234,11 @@ def _integer(where: _Where, key: str, value, lo: int, hi: int | None = None) -> 
 
 def _check_simulation(where: _Where, seg: Segment, run_in: float) -> None:
     """What ``truckride drive`` refuses of one segment's simulation, before any segment runs: an
-    evaluated span shorter than drive's :data:`~truckride.cli.truck.MIN_EVALUATED`, a simulated
-    time (run-in + evaluated) above its :data:`~truckride.cli.truck.MAX_DURATION`, or a record
+    evaluated span shorter than drive's :data:`~truckride.truck.drive.MIN_EVALUATED`, a simulated
+    time (run-in + evaluated) above its :data:`~truckride.truck.drive.MAX_DURATION`, or a record
     larger than the memory allowed."""
-    from truckride.cli import truck as drive_cli
-    from truckride.cli._common import check_size
+    from truckride._memory import check_size
+    from truckride.truck import drive as drive_cli
 
     ev, sim = seg.evaluated_s, run_in + seg.evaluated_s
     if ev < drive_cli.MIN_EVALUATED:
@@ -252,7 +248,7 @@ def _check_simulation(where: _Where, seg: Segment, run_in: float) -> None:
         raise where.error(f"run_in {run_in:g} s + evaluated {ev:g} s = {sim:g} s simulated; allowed: at most "
                           f"{drive_cli.MAX_DURATION:g} s (lower run_in or sample)")
     check_size(f"{where.part}run_in {run_in:g} s + evaluated {ev:g} s (recorded at 1 kHz)",
-               sim * 1000 * drive_cli._BYTES_PER_STEP)
+               sim * 1000 * drive_cli.BYTES_PER_STEP)
 
 
 def _string(where: _Where, key: str, value) -> str:
@@ -474,13 +470,13 @@ def _heightfield(seg: Segment, params, duration: float):
     from truckride.terrain import generate_road, read_road, to_heightfield
     from truckride.terrain.convert import hfield_length
 
-    length = hfield_length(seg.speed, duration, vehicle_length=params.frame.length, margin=HFIELD_MARGIN)
+    length = hfield_length(seg.speed, duration, vehicle_length=params.frame.length, margin=ROAD_MARGIN)
     if seg.road_is_file:
         # a measured road is driven from its start; it must be long enough for the simulated time
         road = read_road(seg.road)
-        return road, to_heightfield(road, cell_y=HFIELD_CELL_Y, length=length)
+        return road, to_heightfield(road, cell_y=ROAD_CELL_Y, length=length)
     road = generate_road(seg.road, length=length, dx=ROAD_DX, seed=seg.seed)
-    return road, to_heightfield(road, cell_y=HFIELD_CELL_Y)
+    return road, to_heightfield(road, cell_y=ROAD_CELL_Y)
 
 
 def drive_segment(seg: Segment, params, *, run_in: float = 2.0) -> SegmentResult:
@@ -496,7 +492,7 @@ def drive_segment(seg: Segment, params, *, run_in: float = 2.0) -> SegmentResult
     UnstableSimulationError
         The simulation diverged (the message names the segment).
     """
-    from truckride.comfort import evaluate
+    from truckride.truck.metrics import evaluate_drive
     from truckride.truck.simulate import TruckSimulation
 
     t0 = time.perf_counter()
@@ -509,9 +505,10 @@ def drive_segment(seg: Segment, params, *, run_in: float = 2.0) -> SegmentResult
         raise InputError(f"segment {seg.name!r}: {exc}") from None
     except UnstableSimulationError as exc:
         raise UnstableSimulationError(f"segment {seg.name!r}: {exc}") from None
-    ev = sig.after(run_in)
-    # the 1/3-octave spectrum is not needed for the exposure; skipping it saves time
-    seat = {ax: evaluate(ev[f"seat_acc_{ax}"], ev.fs, axis=ax, location="seat", spectrum=False) for ax in SEAT_AXES}
+    # the drive's own judgement (truckride drive, campaigns); the 1/3-octave spectrum is not needed
+    # for the exposure, skipping it saves time
+    judged = evaluate_drive(sig, run_in, params, segments=False, spectrum=False)
+    seat = {ax: judged.axis(ax) for ax in SEAT_AXES}
     # ev holds evaluated_s of samples; its own duration is the one the VDV was measured over
     return SegmentResult(seg, duration, seat["z"].duration_s, seat, time.perf_counter() - t0)
 

@@ -3,9 +3,10 @@
 :func:`execute_job` is the only code that runs specs — in this process (``workers=1``), in a
 :class:`concurrent.futures.ProcessPoolExecutor` worker (``forkserver`` start method, truckride
 preloaded in the server; ``spawn`` where there is no forkserver) or in a Ray task (``ray.remote``)
-— so every backend gives the same row bit for bit. A job is one run (:func:`execute`, the serial
-path) or, with ``engine="batch"`` (the default), a group of truck runs that share a model, stepped
-together on the batch engine with rows equal to the serial ones
+— so every backend gives the same row bit for bit. A job is one run
+(:func:`~truckride.experiments.execute.execute`, the serial path) or, with ``engine="batch"`` (the
+default), a group of truck runs that share a model, stepped together on the batch engine with rows
+equal to the serial ones
 (:mod:`truckride.experiments.batching`, which says what is grouped). A run that fails or goes unstable
 (:class:`~truckride.errors.UnstableSimulationError`) is a row with ``status`` ``failed`` /
 ``unstable`` and its one-line ``error``; the campaign goes on.
@@ -20,7 +21,6 @@ Every :data:`COMPACT_EVERY` chunks (and at the end) the chunks are compacted int
 
 from __future__ import annotations
 
-import io
 import os
 import socket
 import sys
@@ -28,8 +28,11 @@ import time
 from datetime import UTC, datetime
 from pathlib import Path
 
-from truckride.errors import InputError, UnstableSimulationError
+from truckride._validate import positive_int
+from truckride.errors import InputError
 from truckride.experiments import store
+from truckride.experiments.batching import check_engine, execute_group, plan_jobs
+from truckride.experiments.execute import execute, one_line
 
 __all__ = ["BACKENDS", "execute", "execute_job", "Runner", "run_campaign", "prepare_folder", "load_folder_campaign", "status",
            "default_workers", "check_backend"]
@@ -47,64 +50,11 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _one_line(exc: BaseException) -> str:
-    msg = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
-    if isinstance(exc, InputError | UnstableSimulationError):
-        return msg or type(exc).__name__
-    return f"{type(exc).__name__}: {msg}" if msg else type(exc).__name__
-
-
-def execute(canonical: str, want_signals: bool = False) -> tuple[dict, bytes | None]:
-    """Run one resolved spec (its canonical JSON) and return its store row and, if asked, its
-    signals as NPZ bytes (``t`` and every channel, as ``truckride drive --out`` writes them).
-
-    Never raises for a failing run: the row's ``status`` is ``ok``, ``failed`` or ``unstable``
-    and ``error`` its one-line message.
-    """
-    import json
-
-    from truckride.experiments.models import get_model, param_space
-
-    t0 = time.perf_counter()
-    spec = json.loads(canonical)
-    try:
-        model = get_model(spec["model"])
-        params = param_space(spec["model"], spec["params"], spec.get("params_sha256")).apply(spec["overrides"])
-        metrics, sig = model.evaluate(spec, params, want_signals)
-    except UnstableSimulationError as exc:
-        return _row({"status": "unstable", "error": _one_line(exc)}, None, time.perf_counter() - t0)
-    except Exception as exc:  # noqa: BLE001 - a failing run is a row, not the end of the campaign
-        return _row({"status": "failed", "error": _one_line(exc)}, None, time.perf_counter() - t0)
-    return _row(metrics, sig, time.perf_counter() - t0)
-
-
-def _row(metrics: dict, sig, wall_s: float) -> tuple[dict, bytes | None]:
-    """A store row (and NPZ bytes of ``sig``) from a run's metrics, or from ``status``/``error``."""
-    import numpy as np
-
-    from truckride import __version__
-
-    row = {"status": "ok", "error": None}
-    row.update(metrics)
-    blob = None
-    if sig is not None:
-        buf = io.BytesIO()
-        np.savez(buf, t=sig.t, **sig.channels)
-        blob = buf.getvalue()
-    row["wall_s"] = wall_s
-    row["truckride_version"] = __version__
-    row["warnings"] = [str(w) for w in row.get("warnings") or []]
-    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
-    return row, blob
-
-
 def execute_job(canonicals, want_signals: bool = False, nthread: int = 1) -> list:
     """Run one job of the runner: a single spec on the serial path (:func:`execute`), several
     together on the batch engine (:func:`truckride.experiments.batching.execute_group`)."""
     if len(canonicals) == 1:
         return [execute(canonicals[0], want_signals)]
-    from truckride.experiments.batching import execute_group
-
     return execute_group(canonicals, want_signals, nthread)
 
 
@@ -227,7 +177,7 @@ class _Ray:
                              logging_level=logging.ERROR, object_store_memory=256 * 1024**2)
             except Exception as exc:  # noqa: BLE001 - ConnectionError and Ray's own
                 raise InputError(f"cannot start or reach Ray{f' at {address!r}' if address else ''}: "
-                                 f"{_one_line(exc)}") from None
+                                 f"{one_line(exc)}") from None
             self.started = True
         self.ray = ray
         self.workers = int(ray.cluster_resources().get("CPU", workers)) if address else workers
@@ -266,7 +216,7 @@ class _Ray:
 def _crashed(exc):
     from truckride import __version__
 
-    return ({"status": "failed", "error": f"worker process died: {_one_line(exc)}", "wall_s": float("nan"),
+    return ({"status": "failed", "error": f"worker process died: {one_line(exc)}", "wall_s": float("nan"),
              "truckride_version": __version__, "warnings": [], "worker": None}, None)
 
 
@@ -304,7 +254,6 @@ class Runner:
     def __init__(self, out, *, workers: int = 1, backend: str = "local", address: str | None = None,
                  signals: bool = False, quiet: bool = False, retry_failed: bool = False, settings=None,
                  types=None, engine: str = "batch", threads: int | None = None):
-        from truckride.experiments.batching import check_engine
 
         check_engine(engine, threads)
         self.engine = engine
@@ -361,7 +310,6 @@ class Runner:
         seen = set()
         todo = [(i, r) for i, r in todo if not (r.run_id in seen or seen.add(r.run_id))]
         bar = self._bar(len(todo), desc)
-        from truckride.experiments.batching import plan_jobs
 
         jobs = plan_jobs(todo, engine=self.engine, workers=self.backend.workers)
         try:
@@ -563,13 +511,10 @@ def run_campaign(campaign, out, *, workers: int | None = None, backend: str = "l
         campaign = load_campaign(campaign)
     if campaign.optimise is not None:
         raise InputError("this campaign has an [optimise] table: run it with 'truckride experiment optimise'")
-    workers = default_workers() if workers is None else int(workers)
-    if workers < 1:
-        raise InputError(f"workers must be an integer >= 1, got {workers}")
+    workers = default_workers() if workers is None else positive_int("workers", int(workers))
     campaign.check_size(yes)
     runs = campaign.runs()
     check_backend(backend, address)
-    from truckride.experiments.batching import check_engine
 
     check_engine(engine, threads)
     check_folder(campaign, out, force=force)

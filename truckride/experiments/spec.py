@@ -17,6 +17,9 @@ A campaign (TOML, or the same tables as a Python dict: :func:`campaign_from_dict
     "seat.suspension_k" = [5000.0, 7000.0]           # a vehicle parameter by its dotted path
     "controller.skyhook.c_sky" = {min = 1e4, max = 4e4}  # a controller parameter (all laws: controller.c_sky)
 
+    [set]                     # parameters fixed for every run, applied to the set before the factors
+    "frame.EI" = 6.0e6
+
     [design]
     kind = "lhs"              # grid (default) | random | lhs | sobol (scipy.stats.qmc)
     n = 32                    # points of a random/lhs/sobol design
@@ -28,6 +31,12 @@ truck ``params``, ``duration`` [s], ``run_in`` [s], ``road``, ``speed`` [km/h], 
 ``controller`` (``none`` = the built-in passive dampers, no plugin; ``passive`` = the passive law
 through the ECU, as ``drive --controller passive``), ``damper`` and ``segments``.  A setting not
 named takes its default; the resolved campaign (``OUT/experiment.toml``) writes every one.
+
+**Fixed parameters.** ``[set]`` gives parameter paths a value for every run, as ``--set PATH=VALUE``
+does on the command line: applied to the parameter set (each set of a ``params`` factor) before the
+factors, checked as in its TOML file, part of every run's spec (so of its id); a factor may not name
+a parameter ``[set]`` fixes. ``params`` may also name a file with ``base =`` (only what differs
+from a set: :mod:`truckride.params.io`); its spec's sha256 covers the file and its bases.
 
 **Designs.** ``grid``: the full factorial of the levels (a range needs ``levels = N``: N points,
 linear or with ``log = true`` geometric).  ``random``, ``lhs``, ``sobol``: ``n`` points of the
@@ -57,7 +66,7 @@ from pathlib import Path
 
 from truckride.errors import InputError
 from truckride.experiments.models import get_model, param_space, resolve_params
-from truckride.experiments.paths import coerce, nearest
+from truckride.params.paths import coerce, nearest
 
 __all__ = ["Factor", "Design", "RunSpec", "Campaign", "campaign_from_dict", "load_campaign", "DESIGNS",
            "MAX_RUNS", "SPEC_VERSION", "canonical_json", "run_id_of"]
@@ -71,7 +80,7 @@ BYTES_PER_RUN = 4096
 _EXPERIMENT_KEYS = ("name", "description", "model")
 _DESIGN_KEYS = ("kind", "n", "seed", "scramble", "cross")
 _RANGE_KEYS = ("min", "max", "log", "levels")
-_TABLES = ("experiment", "factors", "design", "optimise")
+_TABLES = ("experiment", "factors", "set", "design", "optimise")
 
 
 def canonical_json(obj) -> str:
@@ -238,6 +247,8 @@ class Campaign:
         Where it came from (for messages).
     base_dir : str
         Folder relative file names are taken from.
+    sets : dict
+        ``[set]``: parameter path → value applied to every run before the factors.
     """
 
     name: str
@@ -250,6 +261,7 @@ class Campaign:
     source: str = "<dict>"
     base_dir: str = "."
     _sha: dict = field(default_factory=dict, compare=False, repr=False)
+    sets: dict = field(default_factory=dict)
 
     # --------------------------------------------------------------- size and runs
     @property
@@ -275,7 +287,7 @@ class Campaign:
     def check_size(self, yes: bool = False) -> int:
         """Raise InputError when the design makes more than :data:`MAX_RUNS` runs and ``yes`` is False,
         or (even with ``yes``) more runs than the memory to plan them allows (:data:`BYTES_PER_RUN`)."""
-        from truckride.cli._common import check_size
+        from truckride._memory import check_size
 
         n = self.planned_runs()
         if n > MAX_RUNS and not yes:
@@ -309,7 +321,7 @@ class Campaign:
         model = get_model(self.model)
         known = {f.name: f for f in self.factors} | dict(factors or {})
         vals = dict(self.fixed)
-        overrides, cparams = {}, {}
+        overrides, cparams = dict(self.sets), {}
         for name, v in point.items():
             f = known[name]
             if f.kind == "setting":
@@ -405,6 +417,8 @@ class Campaign:
         exp.update(self.fixed)
         d = {"experiment": exp, "factors": {f.name: f.to_toml_value() for f in self.factors},
              "design": self.design.to_dict()}
+        if self.sets:
+            d["set"] = dict(self.sets)
         if self.optimise is not None:
             d["optimise"] = self.optimise
         return d
@@ -526,6 +540,7 @@ def campaign_from_dict(data: dict, *, source: str = "<dict>", base_dir=None) -> 
             params_levels = list(parsed[fname].levels)
     factors = [parsed[k] for k in raw]
     check_distinct_params(model, factors, params_levels, sha)
+    sets = _parse_set(model, _table(data, "set", source), factors, params_levels, sha, source)
     for f in factors:
         if f.kind == "setting":
             fixed.pop(f.name, None)
@@ -533,7 +548,8 @@ def campaign_from_dict(data: dict, *, source: str = "<dict>", base_dir=None) -> 
     opt = data.get("optimise")
     if opt is not None and not isinstance(opt, dict):
         raise InputError(f"campaign {source!r}: [optimise] must be a table")
-    return Campaign(name.strip(), model.name, fixed, tuple(factors), design, desc, opt, source, str(base), sha)
+    return Campaign(name.strip(), model.name, fixed, tuple(factors), design, desc, opt, source, str(base), sha,
+                    sets=sets)
 
 
 def parse_factor(campaign: Campaign, name: str, value) -> Factor:
@@ -548,7 +564,45 @@ def parse_factor(campaign: Campaign, name: str, value) -> Factor:
 
     params = campaign.fixed.get("params")
     levels = [params] if params is not None else list(next(x.levels for x in campaign.factors if x.name == "params"))
-    return _parse_factor(model, name, value, levels, setting_value, campaign.source, campaign._sha)
+    f = _parse_factor(model, name, value, levels, setting_value, campaign.source, campaign._sha)
+    if campaign.sets:
+        _check_set_vs_factors(model, campaign.sets, [f], levels, campaign._sha, campaign.source)
+    return f
+
+
+def _parse_set(model, table: dict, factors, params_levels, sha, source) -> dict:
+    """``[set]``: path → value (of the field's type) checked in every parameter set of the campaign."""
+    out = {}
+    for path, v in table.items():
+        for pl in params_levels:
+            ps = param_space(model.name, pl, sha.get(("params", pl)))
+            if path not in ps.paths:
+                raise InputError(f"campaign {source!r}: [set] unknown parameter path {path!r} ({ps.what}); nearest: "
+                                 f"{', '.join(nearest(path, ps.paths))}")
+            try:
+                out[path] = coerce(path, v, ps.paths[path])
+            except InputError as exc:
+                raise InputError(f"campaign {source!r}: [set] {str(exc).removeprefix('factor ')}") from None
+    # the whole [set] applied once per set: a value refused by the loader fails here, naming [set]
+    for pl in params_levels:
+        try:
+            param_space(model.name, pl, sha.get(("params", pl))).apply(out)
+        except InputError as exc:
+            raise InputError(f"campaign {source!r}: [set] {str(exc).splitlines()[0]}") from None
+    _check_set_vs_factors(model, out, factors, params_levels, sha, source)
+    return dict(sorted(out.items()))
+
+
+def _check_set_vs_factors(model, sets: dict, factors, params_levels, sha, source) -> None:
+    """Refuse a factor naming a parameter that ``[set]`` fixes (the factor's levels would not be run)."""
+    for pl in params_levels:
+        ps = param_space(model.name, pl, sha.get(("params", pl)))
+        fixed = {ps.canonical(k): k for k in sets}
+        for f in factors:
+            if f.kind == "param" and ps.canonical(f.key) in fixed:
+                raise InputError(f"campaign {source!r}: factor {f.name!r} names the parameter [set] fixes "
+                                 f"({fixed[ps.canonical(f.key)]!r}); allowed: each parameter in [set] or in "
+                                 "[factors], not both")
 
 
 def check_distinct_params(model, factors, params_levels, sha) -> None:

@@ -37,7 +37,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from truckride import _validate as v
 from truckride.errors import InputError
@@ -416,10 +415,12 @@ def assumed_modes(
         xq, wq = _quadrature(L, _breaks(lumped), max(16, 4 * (n_basis + 2)))
         B = basis(xq, 0)
         G = (B * wq) @ B.T
-        s, V = scipy.linalg.eigh(0.5 * (G + G.T))
+        from scipy import linalg  # here, not at import: building a truck needs none
+
+        s, V = linalg.eigh(0.5 * (G + G.T))
         keep = s > 1e-11 * s.max()
         T = V[:, keep] / np.sqrt(s[keep])
-        lam, y = scipy.linalg.eigh(T.T @ K @ T, T.T @ M @ T, subset_by_index=[2, 1 + n_modes])
+        lam, y = linalg.eigh(T.T @ K @ T, T.T @ M @ T, subset_by_index=[2, 1 + n_modes])
         vec = T @ y
         x0 = np.zeros(1)
         w0 = basis(x0, 0)[:, 0]

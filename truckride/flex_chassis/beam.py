@@ -52,7 +52,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq
 
 from truckride import _validate as v
 from truckride.errors import InputError
@@ -178,6 +177,8 @@ def free_free_roots(n: int) -> np.ndarray:
     numpy.ndarray
         ``β_k L`` [-], shape ``(n,)``: 4.7300407449, 7.8532046241, 10.9956078380, ...
     """
+    from scipy.optimize import brentq  # here, not at import: building a truck needs no root finder
+
     n = _count("number of flexible modes n", n)
     out = np.empty(n)
     for k in range(1, n + 1):
@@ -541,6 +542,8 @@ def rayleigh_frequencies(beam: BeamProperties, n: int, exact: bool = True) -> np
         if f_prev == 0.0:
             found.append(w)
         elif f_prev * f_next < 0.0:
+            from scipy.optimize import brentq
+
             found.append(brentq(lambda om: _rayleigh_det(beam, om), w, w_next, xtol=1e-13 * w, rtol=9e-16))
         w, f_prev = w_next, f_next
         if w > 2.0 * w_eb[-1] + 10 * step:  # cannot happen physically; guard against a bug

@@ -17,7 +17,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-import scipy.linalg
 
 from truckride.errors import InputError
 from truckride.flex_chassis.assumed_modes import (
@@ -118,7 +117,9 @@ def fe_beam_frequencies(
     # M φ = μ (K + σ M) φ, which the solver gets to relative round-off; solving K, M directly
     # loses eps·λ_max (~ h⁻⁴) on them (3e-6 relative on f1 with 400 elements).
     sigma = beam.EI / (beam.mass_per_length * beam.length**4)
+    from scipy import linalg  # here, not at import
+
     n = K.shape[0]
-    mu = scipy.linalg.eigh(M, K + sigma * M, eigvals_only=True, subset_by_index=[n - 2 - n_modes, n - 3])
+    mu = linalg.eigh(M, K + sigma * M, eigvals_only=True, subset_by_index=[n - 2 - n_modes, n - 3])
     lam = 1.0 / mu[::-1] - sigma
     return np.sqrt(np.clip(lam, 0.0, None)) / (2 * np.pi)

@@ -16,41 +16,20 @@ Modules: :mod:`.system` (named linear systems), :mod:`.pitch_plane`, :mod:`.quar
 :mod:`.response` (ZOH, integrator, co-simulation, drive), :mod:`.spectral`, :mod:`.sine_study`.
 """
 
-from truckride.modal.pitch_plane import (
-    DEFAULT_N_MODES,
-    CarriedGeometry,
-    SeatedBody,
-    build_pitch_plane,
-    frame_beam,
-    frame_items,
-    frame_lumped,
-    frame_modes,
-    seated_driver,
-    static_deflections,
-)
-from truckride.modal.quarter_car import build_quarter_car, invariant_points, quarter_car_tf
-from truckride.modal.response import (
-    axle_offsets,
-    drive,
-    road_inputs,
-    simulate_cosim,
-    simulate_ivp,
-    simulate_zoh,
-)
-from truckride.modal.sine_study import plot_sine_study, sine_inputs, sine_study
-from truckride.modal.spectral import (
-    EquivalentFriction,
-    SpectralComfort,
-    describing_function_damping,
-    equivalent_friction,
-    frequency_grid,
-    friction_laws,
-    response_psd,
-    road_time_psd,
-    spectral_comfort,
-    statistical_linearization_damping,
-)
-from truckride.modal.system import Element, LinearModel, Mode, SystemBuilder
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): scipy.linalg and scipy.signal
+# load with the model that uses them
+_EXPORTS = {
+    "pitch_plane": ("DEFAULT_N_MODES", "CarriedGeometry", "SeatedBody", "build_pitch_plane", "frame_beam",
+                    "frame_items", "frame_lumped", "frame_modes", "seated_driver", "static_deflections"),
+    "quarter_car": ("build_quarter_car", "invariant_points", "quarter_car_tf"),
+    "response": ("axle_offsets", "drive", "road_inputs", "simulate_cosim", "simulate_ivp", "simulate_zoh"),
+    "spectral": ("EquivalentFriction", "SpectralComfort", "describing_function_damping",
+                 "equivalent_friction", "frequency_grid", "friction_laws", "response_psd", "road_time_psd",
+                 "spectral_comfort", "statistical_linearization_damping"),
+    "system": ("Element", "LinearModel", "Mode", "SystemBuilder"),
+}
 
 __all__ = [
     "DEFAULT_N_MODES",
@@ -90,3 +69,9 @@ __all__ = [
     "spectral_comfort",
     "static_deflections",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+
+# imported here, not lazily: the function sine_study has its module's name, and importing the module
+# binds the package attribute to the module (truckride._lazy); bound after it, the name is the function
+from truckride.modal.sine_study import plot_sine_study, sine_inputs, sine_study  # noqa: E402

@@ -20,7 +20,6 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 
 import numpy as np
-from scipy.signal import lfilter
 
 from truckride._validate import finite_array, positive
 from truckride.errors import InputError, UnstableSimulationError
@@ -86,6 +85,8 @@ def _zoh_outputs(Ad, Bd, Cy, U, x0):
     H = np.empty_like(G)
     H[:, 0] = Vinv @ x0
     H[:, 1:] = G[:, :-1]
+    from scipy.signal import lfilter  # here, not at import: scipy.signal alone costs ~1 s to import
+
     Z = np.empty_like(H)
     for i, li in enumerate(lam[sel]):
         Z[i] = lfilter([1.0], [1.0, -li], H[i])

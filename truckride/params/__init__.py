@@ -5,6 +5,16 @@
 >>> round(p.wheelbase, 2)
 5.0
 
+Change a few values without copying a set: a TOML file with ``base = "realistic"`` and only the
+changed keys (:mod:`truckride.params.io`), or dotted paths (:mod:`truckride.params.paths`):
+
+>>> from truckride.params import with_values
+>>> with_values(p, ["seat.suspension_k=7500"]).seat.suspension_k
+7500.0
+
+The dataclasses live by subsystem (``frame``, ``body``, ``suspension``, ``tire``, ``axle``, ``cab``,
+``seat``, ``driver``, ``quarter_car``; the whole truck in ``vehicle``) and are all importable here.
+
 Built-in sets: ``realistic`` (default; a 2-axle 18 t rigid truck, every value with its source in
 ``realistic.toml``), ``thesis`` (thesis Tables 2.1/3.3/3.4 as printed, implausible values flagged in
 ``thesis.toml``) and the quarter car ``thesis`` (Table 4.2, Blanchard 2003).
@@ -27,6 +37,7 @@ from truckride.params.io import (
     to_dict,
     to_toml,
 )
+from truckride.params.paths import ParamSpace, with_values
 from truckride.params.vehicle import (
     BODY_KINDS,
     CAB_KINDS,
@@ -58,6 +69,7 @@ __all__ = [
     "FrameParams",
     "GRAVITY",
     "LumpedMass",
+    "ParamSpace",
     "QuarterCarParams",
     "SeatParams",
     "SuspensionParams",
@@ -69,4 +81,5 @@ __all__ = [
     "quarter_car_from_dict",
     "to_dict",
     "to_toml",
+    "with_values",
 ]

@@ -9,6 +9,26 @@ invalid value is refused with the file, the key path, the value and the allowed 
 
 The built-in sets are TOML files beside this module (``thesis.toml``, ``realistic.toml``,
 ``quarter_car_thesis.toml``); each value there carries its source in a comment.
+
+**A file on a base.** ``base = "realistic"`` (a built-in set) or ``base = "other.toml"`` (a path
+relative to the file) at the top of a file makes it give only what changes::
+
+    base = "realistic"
+
+    [seat]
+    suspension_k = 6000.0
+
+    [[axles]]
+    name = "rear"             # the axle it changes, by name
+    [axles.suspension]
+    damping = 30000.0
+
+The file's tables are merged onto the base's (:func:`merge_tables`): a table key by key, the
+``[[axles]]`` and ``[[lumped]]`` arrays of tables element by element matched by ``name`` (an axle
+with a name the base does not have is an error naming the base's axles; a lumped mass with a new
+name is added after the base's), every other value (a number, a string, a plain array such as
+``mount_x``) replaced. ``kind``, ``name``, ``description`` and every required key come from the
+base unless the file gives them. A base may have a base; a cycle is refused.
 """
 
 from __future__ import annotations
@@ -44,10 +64,14 @@ __all__ = [
     "dataclass_from_dict",
     "load_params",
     "load_quarter_car",
+    "merge_tables",
     "params_from_dict",
     "quarter_car_from_dict",
+    "read_set",
     "read_toml",
     "resolve_set",
+    "set_files",
+    "set_sha256",
     "to_toml",
     "to_dict",
 ]
@@ -196,6 +220,153 @@ def resolve_set(name_or_path, builtins: dict, what: str = "parameter set") -> Pa
     return path
 
 
+#: arrays of tables merged element by element by ``name`` (:func:`merge_tables`), and what an element
+#: is called in messages; those in :data:`_MERGE_APPENDS` take an element of a new name after the base's
+_MERGE_BY_NAME = {"axles": "axle", "lumped": "lumped mass"}
+_MERGE_APPENDS = ("lumped",)
+
+
+def merge_tables(base: dict, over: dict, *, source: str = "<dict>", path: str = "") -> dict:
+    """``over`` merged onto ``base`` (neither is changed): the rules of a file with ``base =``.
+
+    A table merges key by key (recursively); an array of tables of :data:`_MERGE_BY_NAME`
+    (``axles``, ``lumped``) element by element, each element of ``over`` merged onto the base's
+    element of the same ``name`` (an axle whose name the base lacks is an error naming the base's
+    axles; a lumped mass of a new name is added at the end); any other value, a plain array
+    included, replaces the base's.
+
+    Parameters
+    ----------
+    base, over : dict
+        Parsed TOML tables.
+    source : str
+        The file ``over`` came from, for messages.
+    path : str
+        Key path of the tables (``""`` = top level), for messages.
+
+    Raises
+    ------
+    InputError
+        ``"parameter file '<source>': <key path> ..."``: an element without a ``name`` or with a
+        name the base does not have (the known names listed).
+    """
+    out = dict(base)
+    for key, value in over.items():
+        where = f"{path}.{key}" if path else key
+        old = out.get(key)
+        if isinstance(old, dict) and isinstance(value, dict):
+            out[key] = merge_tables(old, value, source=source, path=where)
+        elif (not path and key in _MERGE_BY_NAME and isinstance(old, list) and isinstance(value, list)
+              and all(isinstance(e, dict) for e in old + value)):
+            out[key] = _merge_by_name(old, value, key, source)
+        else:
+            out[key] = value
+    return out
+
+
+def _merge_by_name(old: list, new: list, key: str, source: str) -> list:
+    what = _MERGE_BY_NAME[key]
+    merged = [dict(e) for e in old]
+    names = [e.get("name") for e in merged]
+    for i, e in enumerate(new):
+        name = e.get("name")
+        known = ", ".join(str(n) for n in names) or "none"
+        if not isinstance(name, str):
+            raise InputError(f"parameter file {source!r}: [[{key}]] element {i} needs a name: the {what} of the base "
+                             f"it changes; known: {known}")
+        if name in names:
+            j = names.index(name)
+            merged[j] = merge_tables(merged[j], e, source=source, path=f"{key}.{name}")
+        elif key in _MERGE_APPENDS:
+            merged.append(dict(e))
+            names.append(name)
+        else:
+            raise InputError(f"parameter file {source!r}: [[{key}]] name {name!r} is not an {what} of the base; "
+                             f"known {what}s: {known}")
+    return merged
+
+
+def _base_of(data: dict, path: Path, builtins: dict, what: str, name: str | None = None) -> Path | None:
+    """The file named by ``base`` in the table of ``path`` (popped; ``name``: the table's name in
+    messages, default the path), or ``None`` without one."""
+    base = data.pop("base", None)
+    if base is None:
+        return None
+    name = str(path) if name is None else name
+    allowed = f"{', '.join(builtins)} or a .toml file (relative to this file)"
+    if not isinstance(base, str):
+        raise InputError(f"{what} {name!r}: base must be a string, got {base!r}; allowed: {allowed}")
+    if base in builtins:
+        return Path(builtins[base])
+    b = Path(base).expanduser()
+    if b.suffix.lower() != ".toml":
+        raise InputError(f"{what} {name!r}: unknown base {base!r}; allowed: {allowed}")
+    b = b if b.is_absolute() else path.parent / b
+    if not b.is_file():
+        raise InputError(f"{what} {name!r}: base {base!r} ({str(b)!r}) does not exist; allowed: {allowed}")
+    return b
+
+
+def _read_chain(path, builtins: dict, what: str) -> tuple[dict, list[Path]]:
+    """(the merged table, the files from ``path`` down to the last base)."""
+    path = Path(path)
+    files, tables = [], []
+    while path is not None:
+        if any(path.resolve() == f.resolve() for f in files):
+            chain = " -> ".join(str(f) for f in [*files, path])
+            raise InputError(f"{what} {str(files[0])!r}: its bases make a cycle ({chain}); allowed: a chain of "
+                             "bases that ends in a file without base")
+        data = read_toml(path, what)
+        files.append(path)
+        nxt = _base_of(data, path, builtins, what)
+        tables.append((data, path))
+        path = nxt
+    merged = {}
+    for data, src in reversed(tables):
+        merged = merge_tables(merged, data, source=str(src))
+    return merged, files
+
+
+def read_set(path, builtins: dict | None = None, what: str = "parameter file") -> dict:
+    """The table of a parameter file with its ``base`` chain merged in (module notes).
+
+    Parameters
+    ----------
+    path : path-like
+        The TOML file.
+    builtins : dict or None
+        ``{name: path}`` a ``base`` may name (:data:`BUILTIN_SETS`, :data:`BUILTIN_QUARTER_CAR_SETS`);
+        ``None``: :data:`BUILTIN_SETS`.
+    what : str
+        What the file is, for messages.
+
+    Raises
+    ------
+    InputError
+        One line naming the file and the key: a file that cannot be read (:func:`read_toml`), a
+        ``base`` that is not a built-in name or an existing ``.toml`` file, a cycle of bases, an
+        ``[[axles]]`` element with a name the base does not have.
+    """
+    return _read_chain(path, BUILTIN_SETS if builtins is None else builtins, what)[0]
+
+
+def set_files(path, builtins: dict | None = None) -> list[Path]:
+    """The files a parameter file is read from: itself, then its base, the base's base ..."""
+    return _read_chain(path, BUILTIN_SETS if builtins is None else builtins, "parameter file")[1]
+
+
+def set_sha256(path, builtins: dict | None = None) -> str:
+    """sha256 of what a parameter file's set is made of (hex): of the file's bytes for a file without
+    ``base``, else of the sha256 hex digests of the file and each of its bases, one a line."""
+    import hashlib
+
+    files = set_files(path, builtins)
+    digests = [hashlib.sha256(Path(f).read_bytes()).hexdigest() for f in files]
+    if len(digests) == 1:
+        return digests[0]
+    return hashlib.sha256("\n".join(digests).encode()).hexdigest()
+
+
 #: the ``kind`` key of a parameter file and the loader that takes each kind
 KINDS = {"vehicle": "load_params", "quarter_car": "load_quarter_car"}
 
@@ -209,8 +380,22 @@ def _check_kind(data: dict, expected: str, source: str, needed: str) -> None:
                          f"{', '.join(map(repr, KINDS))})")
 
 
+def _with_base(data: dict, source: str, builtins: dict, what: str) -> dict:
+    """``data`` (a parsed table, not changed) merged onto the set its ``base`` names; a ``base`` file
+    is taken relative to the folder of ``source`` where that is a file, else the current folder."""
+    if "base" not in data:
+        return data
+    data = dict(data)
+    src = Path(source)
+    here = src if src.suffix.lower() == ".toml" and src.is_file() else Path.cwd() / "<dict>.toml"
+    nxt = _base_of(data, here, builtins, what, source)
+    base, _ = _read_chain(nxt, builtins, what)
+    return merge_tables(base, data, source=source)
+
+
 def params_from_dict(data: dict, *, source: str = "<dict>") -> VehicleParams:
-    """Build :class:`VehicleParams` from a parsed TOML table.
+    """Build :class:`VehicleParams` from a parsed TOML table (with a ``base``: merged onto that set,
+    as :func:`load_params` reads a file).
 
     Raises
     ------
@@ -219,14 +404,14 @@ def params_from_dict(data: dict, *, source: str = "<dict>") -> VehicleParams:
         "quarter_car"``; allowed: ``"vehicle"`` or no ``kind``), unknown key (allowed keys listed),
         missing key, wrong type, value out of range, position off the frame.
     """
-    data = dict(data)
+    data = dict(_with_base(data, source, BUILTIN_SETS, "parameter file"))
     _check_kind(data, "vehicle", source, "a vehicle parameter set (realistic, thesis or such a TOML file)")
     return dataclass_from_dict(VehicleParams, data, source=source)
 
 
 def quarter_car_from_dict(data: dict, *, source: str = "<dict>") -> QuarterCarParams:
     """Build :class:`QuarterCarParams` from a parsed TOML table (see :func:`params_from_dict`)."""
-    data = dict(data)
+    data = dict(_with_base(data, source, BUILTIN_QUARTER_CAR_SETS, "parameter file"))
     _check_kind(data, "quarter_car", source, "a quarter-car parameter set")
     return dataclass_from_dict(QuarterCarParams, data, source=source)
 
@@ -237,7 +422,8 @@ def load_params(name_or_path="realistic") -> VehicleParams:
     Parameters
     ----------
     name_or_path : str or path-like
-        ``"realistic"`` (default), ``"thesis"``, or the path of a TOML file.
+        ``"realistic"`` (default), ``"thesis"``, or the path of a TOML file: a whole set, or with
+        ``base = "<set or file>"`` only what differs from that set (module notes).
 
     Raises
     ------
@@ -247,15 +433,16 @@ def load_params(name_or_path="realistic") -> VehicleParams:
     if isinstance(name_or_path, VehicleParams):
         return name_or_path
     path = resolve_set(name_or_path, BUILTIN_SETS, "parameter set")
-    return params_from_dict(read_toml(path), source=str(path))
+    return params_from_dict(read_set(path, BUILTIN_SETS), source=str(path))
 
 
 def load_quarter_car(name_or_path="thesis") -> QuarterCarParams:
-    """A quarter-car set: ``"thesis"`` (Table 4.2, Blanchard 2003) or a TOML file."""
+    """A quarter-car set: ``"thesis"`` (Table 4.2, Blanchard 2003) or a TOML file (whole, or with
+    ``base = "thesis"`` or another quarter-car file and only what differs: module notes)."""
     if isinstance(name_or_path, QuarterCarParams):
         return name_or_path
     path = resolve_set(name_or_path, BUILTIN_QUARTER_CAR_SETS, "quarter-car set")
-    return quarter_car_from_dict(read_toml(path), source=str(path))
+    return quarter_car_from_dict(read_set(path, BUILTIN_QUARTER_CAR_SETS), source=str(path))
 
 
 def to_dict(obj) -> dict:

@@ -13,27 +13,18 @@ statsmodels, ANOVA with forward selection, optimum with scipy).
 True
 """
 
-from truckride.rig.cam import CAM_SHAPES, cam_harmonics, cam_lift
-from truckride.rig.leaf import LeafSpring, dahl_cycle_energy, dahl_step, leaf_spring_rate
-from truckride.rig.model import (
-    THESIS_CURRENTS,
-    THESIS_FREQUENCIES,
-    RigPSD,
-    build_rig_model,
-    linear_part,
-    rig_psd,
-    simulate_rig,
-    simulate_rig_batch,
-)
-from truckride.rig.params import (
-    BUILTIN_RIG_SETS,
-    PSI,
-    LeafSpringSpec,
-    RigParams,
-    load_rig,
-    rig_from_dict,
-    tire_stiffness_at_pressure,
-)
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): loaded by the command that uses
+# them (statsmodels, scipy.optimize under rsm)
+_EXPORTS = {
+    "cam": ("CAM_SHAPES", "cam_harmonics", "cam_lift"),
+    "leaf": ("LeafSpring", "dahl_cycle_energy", "dahl_step", "leaf_spring_rate"),
+    "model": ("THESIS_CURRENTS", "THESIS_FREQUENCIES", "RigPSD", "build_rig_model", "linear_part", "rig_psd",
+              "simulate_rig", "simulate_rig_batch"),
+    "params": ("BUILTIN_RIG_SETS", "PSI", "LeafSpringSpec", "RigParams", "load_rig", "rig_from_dict",
+               "tire_stiffness_at_pressure"),
+}
 
 __all__ = [
     "BUILTIN_RIG_SETS",
@@ -59,3 +50,5 @@ __all__ = [
     "simulate_rig_batch",
     "tire_stiffness_at_pressure",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -41,6 +41,10 @@ from truckride.signals import Signals
 __all__ = ["build_rig_model", "simulate_rig", "simulate_rig_batch", "linear_part", "rig_psd", "RigPSD",
            "THESIS_FREQUENCIES", "THESIS_CURRENTS"]
 
+#: bytes per rig step and run (state, the recorded channels, the PSD work): the memory check of a
+#: rig run (:func:`truckride._memory.check_size`)
+BYTES_PER_STEP = 160
+
 #: Cam frequencies of the three test conditions, thesis §5.7 [Hz].
 THESIS_FREQUENCIES = (5.0, 5.85, 6.68)
 #: Damper currents of each condition, thesis §5.7 [A] (the text once says 0.002 A for the first;

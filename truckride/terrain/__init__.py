@@ -13,49 +13,23 @@ One concept per module:
 - :mod:`~truckride.terrain.convert` — wheel inputs in time, MuJoCo heightfield.
 """
 
-from truckride.terrain.analysis import ClassificationResult, classify, estimate_psd, fit_psd
-from truckride.terrain.coherence import (
-    AmmonCoherence,
-    ammon_coherency,
-    isotropic_coherency,
-    isotropic_coherency_numeric,
-    track_coherency,
-)
-from truckride.terrain.convert import (
-    HeightField,
-    hfield_length,
-    max_cell_size,
-    to_heightfield,
-    wheel_inputs,
-)
-from truckride.terrain.events import (
-    half_sine_bump,
-    half_sine_bump_time,
-    pothole,
-    ramp,
-    sine_road,
-    step,
-)
-from truckride.terrain.generate import close_period, generate_road, harmonic_sum
-from truckride.terrain.io import read_crg, read_csv, read_road, write_crg, write_csv, write_road
-from truckride.terrain.iso8608 import (
-    CLASSES,
-    ISO_BAND,
-    N0,
-    class_bounds,
-    class_of_gd,
-    displacement_psd,
-    gd_n0,
-    normalize_class,
-)
-from truckride.terrain.obstacles import (
-    EVENT_KINDS,
-    Obstacle,
-    apply_events,
-    check_reachable,
-    parse_event,
-)
-from truckride.terrain.profile import RoadProfile
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): analysis pulls in scipy.signal,
+# which a drive does not need
+_EXPORTS = {
+    "analysis": ("ClassificationResult", "classify", "estimate_psd", "fit_psd"),
+    "coherence": ("AmmonCoherence", "ammon_coherency", "isotropic_coherency", "isotropic_coherency_numeric",
+                  "track_coherency"),
+    "convert": ("HeightField", "hfield_length", "max_cell_size", "to_heightfield", "wheel_inputs"),
+    "events": ("half_sine_bump", "half_sine_bump_time", "pothole", "ramp", "sine_road", "step"),
+    "generate": ("close_period", "generate_road", "harmonic_sum"),
+    "io": ("read_crg", "read_csv", "read_road", "write_crg", "write_csv", "write_road"),
+    "iso8608": ("CLASSES", "ISO_BAND", "N0", "class_bounds", "class_of_gd", "displacement_psd", "gd_n0",
+                "normalize_class"),
+    "obstacles": ("EVENT_KINDS", "Obstacle", "apply_events", "check_reachable", "parse_event"),
+    "profile": ("RoadProfile",),
+}
 
 __all__ = [
     "Obstacle",
@@ -102,3 +76,5 @@ __all__ = [
     "max_cell_size",
     "hfield_length",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

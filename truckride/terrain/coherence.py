@@ -47,7 +47,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import integrate, special
 
 from truckride._validate import choice, non_negative, positive
 
@@ -81,6 +80,8 @@ def isotropic_coherency(n, track_width: float, w: float = 2.0) -> np.ndarray:
         ρ(n) = 2/Γ(w/2)·(z/2)^(w/2)·K_{w/2}(z), z = 2π n b; 1 at n = 0, → 0 for n·b → ∞.
     """
     b = non_negative("track width", track_width, "m")
+    from scipy import special  # here, not at import: scipy's sub-packages load on first use
+
     nu = positive("waviness w", w) / 2.0
     z = 2.0 * math.pi * np.abs(np.asarray(n, dtype=float)) * b
     out = np.ones_like(z)
@@ -116,6 +117,8 @@ def isotropic_coherency_numeric(n, track_width: float, psd: Callable, dpsd: Call
     ndarray
         ρ(n).
     """
+    from scipy import integrate  # here, not at import: scipy.integrate pulls in scipy.optimize
+
     b = positive("track width", track_width, "m")
     if dpsd is None:
 

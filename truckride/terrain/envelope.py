@@ -93,7 +93,7 @@ def radial_spring_height(height, x, y, *, r_free, deflection, rays: int = RAYS) 
     # Each ray's term of eq. (1) times cos θ is max(0, b − h) with b = z + R cos θ: the load is a
     # piecewise-linear, decreasing function of the hub height h, so eq. (2) has the closed-form root
     # h* = (Σ_{top k} b − F_flat) / k with k the number of rays in contact (the k largest b), exact
-    # where a bisection was only near (tested against the bisection it replaces).
+    # where a bisection is only near (tested against a bisection).
     b = z + R[..., None] * c
     f_ref = np.maximum(0.0, R[..., None] * c - h0[..., None]).sum(axis=-1)  # flat road at z = 0
     bs = -np.sort(-b, axis=-1)  # descending

@@ -565,7 +565,7 @@ _VERTICAL_KEYS = ("height", "depth", "step", "offset", "flange_depth")
 
 
 def _check_magnitudes(kind: str, params: dict) -> None:
-    """Refuse an obstacle no road has, before it reaches the road or MuJoCo (issue 24, item 20)."""
+    """Refuse an obstacle no road has, before it reaches the road or MuJoCo."""
     if kind == "ramp":
         g = abs(params["height"]) / params["length"] if params["length"] > 0 else 0.0
         if g > MAX_RAMP_GRADIENT:
@@ -669,8 +669,7 @@ def check_reachable(events: Iterable, first: float, last: float, *, what: str = 
     the run) [m].
 
     An obstacle under or behind the truck at the start is either settled on in the static
-    equilibrium or never met, so the run would silently report the ride without it (issue 24,
-    item 5).
+    equilibrium or never met, so the run would silently report the ride without it.
 
     Raises
     ------

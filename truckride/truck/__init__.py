@@ -20,16 +20,22 @@ vs analytic beam), ``leaf`` (loop identification), ``leaf_sae`` (SAE three-link 
 ``export`` (the MJCF files of ``assets/truck_mjcf``).  Design note: ``assets/truck_mjcf/README.md``.
 """
 
-from truckride.truck.builder import TruckSpec, build_truck_spec, corner_names, static_axle_loads
-from truckride.truck.engines.batch import run_batch
-from truckride.truck.equilibrium import EquilibriumResult, solve_equilibrium
-from truckride.truck.frame_modes import compare_frame_modes
-from truckride.truck.leaf import LeafLoop, identify_leaf
-from truckride.truck.linearize import NormalModes, mac, normal_modes
-from truckride.truck.options import BuildOptions
-from truckride.truck.road import HFieldSampler, add_heightfield
-from truckride.truck.simulate import DamperPlugin, Measurements, PluginInfo, TruckSimulation
-from truckride.truck.tires import RoadFollower
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): the engines pull in numba and
+# the builder MuJoCo: loaded by the command that uses them
+_EXPORTS = {
+    "builder": ("TruckSpec", "build_truck_spec", "corner_names", "static_axle_loads"),
+    "engines.batch": ("run_batch",),
+    "equilibrium": ("EquilibriumResult", "solve_equilibrium"),
+    "frame_modes": ("compare_frame_modes",),
+    "leaf": ("LeafLoop", "identify_leaf"),
+    "linearize": ("NormalModes", "mac", "normal_modes"),
+    "options": ("BuildOptions",),
+    "road": ("HFieldSampler", "add_heightfield"),
+    "simulate": ("DamperPlugin", "Measurements", "PluginInfo", "TruckSimulation"),
+    "tires": ("RoadFollower",),
+}
 
 __all__ = [
     "BuildOptions",
@@ -54,3 +60,5 @@ __all__ = [
     "RoadFollower",
     "run_batch",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -36,7 +36,7 @@ class LoadScaledSprings:
         How many rows are lateral springs.
     """
 
-    def __init__(self, m, corners, patch_dof, patch_qadr, friction):
+    def __init__(self, m, corners, tire_act, patch_dof, patch_qadr, friction):
         import mujoco
 
         def aid(n):
@@ -60,7 +60,8 @@ class LoadScaledSprings:
         self.k = -m.actuator_biasprm[self.act, 1].copy()  # carcass stiffness at the static load [N/m]
         self.mu = np.array([friction[c.rsplit("_", 1)[0]] for c in (corners[i] for i in self.corner)])
         self.dmax = np.zeros(len(rows))
-        self._tire_act = None
+        self._tire_act = np.asarray(tire_act, dtype=np.intp)  # the vertical tire actuators, per corner
+        self._fz0 = np.zeros(len(corners))
         self._pack = None
         self._hook = None
 
@@ -79,10 +80,9 @@ class LoadScaledSprings:
         rolling = self.dof >= 0
         m.dof_damping[self.dof[rolling]] = self.c0[rolling]
 
-    def begin(self, tire_act, fz0) -> None:
-        """The static state: vertical tire actuators ``tire_act`` and loads ``fz0`` [N] per corner
-        (the friction limit follows them); :meth:`pack` is rebuilt."""
-        self._tire_act = np.asarray(tire_act, dtype=np.intp)
+    def begin(self, fz0) -> None:
+        """The static state: the vertical tire loads ``fz0`` [N] per corner (the friction limit
+        follows them); :meth:`pack` is rebuilt."""
         self._fz0 = np.asarray(fz0, dtype=float)
         self.dmax = self.mu * self._fz0[self.corner] / self.k
         self._pack = None
@@ -94,11 +94,9 @@ class LoadScaledSprings:
         (:func:`truckride.truck.kernels.load_scaled_springs`)."""
         if self._pack is None:
             n = self.size
-            tire_act = self._tire_act if self._tire_act is not None else np.zeros(0, np.intp)
-            fz0 = self._fz0[self.corner] if self._tire_act is not None else np.zeros(n)
-            idx = np.ascontiguousarray(np.stack([tire_act[self.corner] if n else np.zeros(0, np.intp), self.act,
+            idx = np.ascontiguousarray(np.stack([self._tire_act[self.corner], self.act,
                                                  self.dof, self.qadr]).reshape(4, n), dtype=np.intp)
-            par = np.ascontiguousarray(np.stack([fz0, self.c0, self.cmin, self.dmax, np.zeros(n),
+            par = np.ascontiguousarray(np.stack([self._fz0[self.corner], self.c0, self.cmin, self.dmax, np.zeros(n),
                                                  np.zeros(n)]).reshape(6, n))
             self._pack = (idx, par)
         return self._pack

@@ -11,10 +11,21 @@ Example
 
 from __future__ import annotations
 
-__all__ = ["drive_simulation", "front_axle_stations", "run_drive", "run_halving", "seat_report", "ROAD_DX", "ROAD_CELL_Y", "ROAD_MARGIN", "MAX_HALVINGS"]
+__all__ = ["drive_simulation", "front_axle_stations", "run_drive", "run_halving", "seat_report", "ROAD_DX", "ROAD_CELL_Y",
+           "ROAD_MARGIN", "MAX_HALVINGS", "MAX_DURATION", "MAX_SEGMENTS", "MIN_EVALUATED", "BYTES_PER_STEP"]
 
 #: how many times a drive whose model-chosen step went unstable is rerun at half the step
 MAX_HALVINGS = 2
+
+# What a drive accepts (``truckride drive``, every campaign run and route segment refuse the same):
+#: the longest drive accepted [s]: a working day of 10 h (streamed)
+MAX_DURATION = 36000.0
+#: the most frame segments accepted (20 already needs a 0.5 ms step; each segment adds bodies and joints)
+MAX_SEGMENTS = 40
+#: the shortest evaluated span (duration - run-in) [s]: ISO 2631-1 metrics need some seconds of record
+MIN_EVALUATED = 0.2
+#: bytes recorded per control period (1 ms) of a drive held in memory: ~150 channels of float64, the video trace
+BYTES_PER_STEP = 2400
 
 #: [m] road sample spacing along x of a drive's heightfield
 ROAD_DX = 0.05
@@ -91,12 +102,12 @@ def drive_simulation(params="realistic", *, road: str = "C", speed_kmh: float = 
 
 def seat_report(sig, run_in: float = 2.0) -> dict:
     """The seat's ISO 2631-1 reports after ``run_in`` [s]: ``{"x", "y", "z"}`` ComfortReports and
-    ``"a_v"``, the vibration total value (Annex C, k = 1) whose comfort category the CLI prints."""
-    from truckride.comfort import evaluate, total_value
+    ``"a_v"``, the vibration total value (Annex C, k = 1) whose comfort category the CLI prints
+    (:func:`truckride.truck.metrics.evaluate_drive`, the CLI's own judgement)."""
+    from truckride.truck.metrics import evaluate_drive
 
-    ev = sig.after(run_in)
-    rep = {ax: evaluate(ev[f"seat_acc_{ax}"], ev.fs, axis=ax, location="seat") for ax in "xyz"}
-    return rep | {"a_v": total_value([rep[a] for a in "xyz"])}
+    e = evaluate_drive(sig, run_in, segments=False)
+    return {ax: e.axis(ax) for ax in "xyz"} | {"a_v": e.a_v}
 
 
 def run_halving(build, run, *, explicit: bool):

@@ -19,7 +19,8 @@ from truckride._validate import choice, in_range
 from truckride.errors import InputError
 
 __all__ = ["ENVELOPING_TIRES", "tire_fx_on", "DEFAULT_SOLVER", "SOLVERS", "DEFAULT_SEGMENTS", "DEFAULT_SCHEME", "DEFAULT_FRAME_LAYOUT", "FRAME_LAYOUTS", "DEFAULT_TIMESTEP", "DEFAULT_INTEGRATOR",
-           "DEFAULT_CONTROL_PERIOD", "INTEGRATORS", "LEAF_MODELS", "BuildOptions"]
+           "DEFAULT_CONTROL_PERIOD", "INTEGRATORS", "LEAF_MODELS", "BuildOptions", "STRUCTURE_SIZES", "structure_key",
+           "compiled_structure_key"]
 
 DEFAULT_SEGMENTS = 10
 DEFAULT_SCHEME = "equal"
@@ -87,7 +88,7 @@ class BuildOptions:
         point follower (the thesis set).  True / False: give every tire a longitudinal force F_x = −F_z0 · s at its contact point (F_z0 the static
         tire load, s the slope of the road the tire follows — the effective road of an enveloping
         tire): the fore-aft component of the road's normal force on a slope, which excites the
-        axles' wind-up and the body's fore-aft/pitch paths (issue 12).  First order in the slope:
+        axles' wind-up and the body's fore-aft/pitch paths.  First order in the slope:
         the dynamic load's share, ΔF_z · s, is a product of two small terms and left out, so the
         force is known before the run (a column of the tire schedule).  Actuators
         ``tire_<corner>_fx`` on contact sites ``axle_<axle>_<side>_contact``.
@@ -147,3 +148,42 @@ class BuildOptions:
     def step(self) -> float:
         """The step a build uses [s]: :attr:`timestep`, or :data:`DEFAULT_TIMESTEP` when unset."""
         return DEFAULT_TIMESTEP if self.timestep is None else self.timestep
+
+
+#: the compiled model's sizes that fix its structure (what one fleet of the batch engine shares)
+STRUCTURE_SIZES = ("nq", "nv", "nu", "na", "nsensordata", "nbody", "njnt", "ntendon")
+
+
+def structure_key(params, options: BuildOptions | None = None, control_period: float | None = None) -> tuple:
+    """The hashable key of what a truck's model-derived choices depend on: the parameters, the
+    build options except the physics step, and the control period.
+
+    Two builds with equal keys compile to the same model up to ``opt.timestep``, so whatever is
+    derived from the model before its step is known (the step itself:
+    :func:`truckride.truck.timestep.choose_timestep`) can be cached under this key.  The key holds
+    only frozen values (parameters, options), never a compiled model.
+
+    Parameters
+    ----------
+    params : truckride.params.VehicleParams
+        Frozen, so hashable.
+    options : BuildOptions, optional
+        Default ``BuildOptions()``; its ``timestep`` is left out of the key.
+    control_period : float, optional
+        [s]; None where the choice does not depend on it.
+    """
+    import dataclasses
+
+    opt = BuildOptions() if options is None else options
+    if not isinstance(opt, BuildOptions):
+        raise InputError(f"options must be BuildOptions, got {type(opt).__name__}")
+    return params, dataclasses.replace(opt, timestep=None), None if control_period is None else float(control_period)
+
+
+def compiled_structure_key(model, corners, nsub: int, control_period: float) -> tuple:
+    """The hashable key of what trucks stepped together as one fleet must share (the batch engine):
+    the compiled model's :data:`STRUCTURE_SIZES`, the corners, the physics sub-steps per control
+    period and the control period.  Runs with equal keys differ only in roads, speeds and
+    parameter values."""
+    sizes = tuple(int(getattr(model, k)) for k in STRUCTURE_SIZES)
+    return sizes, tuple(corners), int(nsub), float(control_period)

@@ -34,7 +34,7 @@ import numpy as np
 from truckride._validate import positive
 from truckride.errors import InputError
 from truckride.signals import Signals
-from truckride.truck.setup import site_channel
+from truckride.truck.addresses import site_channel
 
 __all__ = ["RunRecord", "channel_names", "to_signals", "resample", "concat_records"]
 
@@ -86,7 +86,7 @@ def concat_records(a: RunRecord, b: RunRecord) -> RunRecord:
 def channel_names(setup, *, leaf_force: bool = True) -> list[str]:
     """Channel names of a run of ``setup`` in their fixed order."""
     names = []
-    for s in setup.acc_sites:
+    for s in setup.adr.acc_sites:
         base = site_channel(s)
         names += [f"{base}_acc_{a}" for a in "xyz"]
     for c in setup.corners:
@@ -115,15 +115,15 @@ def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: flo
     t = np.arange(n + 1) * setup.control_period
     names = channel_names(setup, leaf_force=rec.leaf_friction is not None)
     ch = {}
-    for j, site in enumerate(setup.acc_sites):
+    for j, site in enumerate(setup.adr.acc_sites):
         base = site_channel(site)
         for c3, axn in enumerate("xyz"):
-            ch[f"{base}_acc_{axn}"] = sd[:, setup.acc_adr[j] + c3] - setup._static_acc[j, c3]
+            ch[f"{base}_acc_{axn}"] = sd[:, setup.adr.acc_adr[j] + c3] - setup._static_acc[j, c3]
     for i, c in enumerate(setup.corners):
-        L, v = sd[:, setup.defl_adr[i]], sd[:, setup.vel_adr[i]]
+        L, v = sd[:, setup.adr.defl_adr[i]], sd[:, setup.adr.vel_adr[i]]
         ch[f"susp_{c}_defl"] = L - setup._static_defl[i]
         ch[f"susp_{c}_vel"] = v.copy()
-        ch[f"tire_{c}_force"] = sd[:, setup.tire_adr[i]].copy()
+        ch[f"tire_{c}_force"] = sd[:, setup.adr.tire_adr[i]].copy()
         ch[f"damper_{c}_force"] = rec.damper[:, i]
         ch[f"road_{c}"] = rec.road[:, i]
         ch[f"hub_{c}_x"] = rec.hub_x[:, i]
@@ -132,13 +132,13 @@ def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: flo
         # leaf pushing apart (compression-positive): spring + damper − friction-loss force on the tendon
         lj = setup.truck_spec.leaf_joints.get(c)
         if lj is None:
-            spring = setup.leaf_k[i] * (L - setup.leaf_L0[i])
+            spring = setup.adr.leaf_k[i] * (L - setup.adr.leaf_L0[i])
         else:  # SAE 3-link: vertical force of the joint springs by virtual work, from their angles
             pa = sd[:, setup.sensor_adr(f"leaf_{c}_jointA")] - lj["rest"][0]
             pb = sd[:, setup.sensor_adr(f"leaf_{c}_jointB")] - lj["rest"][1]
             spring = lj["k_theta"] / lj["link"] * (pa - pb)
-        ch[f"leaf_{c}_force"] = spring + setup.leaf_c[i] * v - rec.leaf_friction[:, i]
-    ch["speed"] = sd[:, setup.speed_adr]
+        ch[f"leaf_{c}_force"] = spring + setup.adr.leaf_c[i] * v - rec.leaf_friction[:, i]
+    ch["speed"] = sd[:, setup.adr.speed_adr]
     ch["seat_travel"] = sd[:, setup.sensor_adr("seat_travel")].copy()
     ch["seat_vel"] = sd[:, setup.sensor_adr("seat_vel")].copy()
     units = {nm: _unit(nm) for nm in names}

@@ -90,7 +90,7 @@ from truckride.params import QuarterCarParams, load_quarter_car
 
 __all__ = ["ENVELOPE", "V_REF", "DAMPERS", "CornerScale", "corner_quarter_cars", "scale_factors",
            "truck_controller_defaults", "make_corner_damper", "SemiActivePlugin", "make_truck_plugin",
-           "parse_controller_params"]
+           "parse_controller_params", "CornerDampers", "PolicyPlugin", "policy_plugin"]
 
 GRAVITY = 9.81
 #: c_min/c_s and c_max/c_s of the reference quarter car (thesis Table 4.2: 258/1290, 2838/1290).
@@ -387,12 +387,11 @@ class SemiActivePlugin:
     def _compile(self):
         """The ECUs packed for the compiled kernel (:mod:`truckride.control.compiled`): (packed
         ECU, its output buffers, a zero noise block, the kernel's period function), or None (no
-        numba, a part without a compiled form, or inside :func:`truckride.damper.array_paths`).
+        numba, or a part without a compiled form).
         The compiled engines run the same packed ECU (:func:`~truckride.truck.engines.compiled.compiled_plugin`)."""
         from truckride.control.compiled import NotCompilable, available, ecu_period, pack_plugin
-        from truckride.damper import fast_paths_enabled
 
-        if not fast_paths_enabled() or not available():
+        if not available():
             return None
         try:
             cpl = pack_plugin(self)
@@ -513,9 +512,7 @@ def make_truck_plugin(params, controller: str, *, damper: str = "ideal", overrid
 
 
 def _policy_plugin(params, path: str, damper: str, overrides, envelope, sensors, log: bool):
-    """``policy:FILE``: a learned linear policy (:mod:`truckride.env.policy`) as the truck's plugin."""
-    from truckride.env.policy import policy_plugin
-
+    """``policy:FILE``: a learned linear policy (:mod:`truckride.control.linear_policy`) as the truck's plugin."""
     if overrides:
         raise InputError(f"a policy has no controller parameters to override, got {', '.join(overrides)}")
     if tuple(envelope) != tuple(ENVELOPE):
@@ -529,3 +526,200 @@ def _policy_plugin(params, path: str, damper: str, overrides, envelope, sensors,
                      "passive_c": a.suspension.damping_per_side, "sprung_mass_kg": corners[a.name].sprung_mass}
             for a in params.axles}
     return plug, used
+
+
+# ----------------------------------------------------------------- the learned linear policy at each corner
+class CornerDampers:
+    """The semi-active damper of every corner, driven by a normalised command u ∈ [0, 1] per
+    corner; the force it writes to the truck's damper actuator.
+
+    Conventions (as :class:`SemiActivePlugin`): the truck's leaf tendon keeps its passive
+    damper ``c_s`` (integrated implicitly by MuJoCo), so the actuator ``damper_<corner>`` receives the
+    **correction** ``F − c_s v_ext`` where ``F`` is the semi-active damper's tension [N] and ``v_ext``
+    the suspension extension rate [m/s] (= − the leaf compression rate the truck measures).
+
+    Envelopes (per axle, both sides alike; :func:`corner_quarter_cars`):
+
+    * ``ideal``: a continuously variable viscous damper, ``c(u) = c_s + (u − u_p)(c_max − c_min)``
+      with ``u_p = (c_s − c_min)/(c_max − c_min)`` — the same straight line as ``c_min + u (c_max −
+      c_min)``, written about the passive point so that ``u = u_p`` gives a correction of exactly
+      zero, i.e. the built-in passive truck bit for bit;
+    * ``spencer`` / ``boucwen``: the truck-scale MR model of :func:`make_corner_damper`
+      driven by ``u`` times the model's largest command (``command_max``: voltage or current) (its own hysteresis and state; there is no exact passive
+      point, :attr:`CornerDampers.passive_command` is the current whose secant at V_REF is c_s).
+
+    Either way the force lies inside what the damper can make, so the semi-active constraint holds by
+    construction (the ideal damper dissipates: ``F v_ext = c(u) v_ext² >= 0`` for ``c(u) >= c_min >= 0``).
+
+    Parameters
+    ----------
+    params : truckride.params.VehicleParams
+    corners : list of str
+        ``<axle>_<side>`` in the truck's order (may repeat, e.g. for many trucks axle-major).
+    kind : {"ideal", "spencer", "boucwen"}
+    envelope : (float, float)
+        ``(c_min, c_max)`` as multiples of the passive coefficient per side [-].
+
+    Attributes
+    ----------
+    c_s, c_min, c_max : ndarray, shape (n_corners,)
+        Passive coefficient and envelope per corner [N s/m] (MR: secants at V_REF).
+    passive_command : ndarray, shape (n_corners,)
+        The command equal to the passive truck (exact for ``ideal``).
+    i_max : float or None
+        MR command at u = 1 (the model's ``command_max``: Spencer's voltage [V], Bouc–Wen's
+        current [A]).
+    """
+
+    def __init__(self, params, corners, kind: str = "ideal", envelope=None):
+        from truckride.control.linear_policy import POLICY_DAMPERS
+
+        self.kind = choice("damper", kind, POLICY_DAMPERS)
+        qc = corner_quarter_cars(params, envelope=ENVELOPE if envelope is None else envelope)
+        axles = [c.rsplit("_", 1)[0] for c in corners]
+        self.corners = list(corners)
+        self.axle_names = list(dict.fromkeys(axles))
+        self.axle_index = np.array([self.axle_names.index(a) for a in axles], dtype=np.intp)
+        self.c_s = np.array([qc[a].damping for a in axles])
+        self._dampers = {}
+        lo, hi = np.empty(len(axles)), np.empty(len(axles))
+        for a in self.axle_names:
+            dmp, info = make_corner_damper(kind, qc[a])
+            self._dampers[a] = dmp
+            sel = np.array([x == a for x in axles])
+            lo[sel], hi[sel] = info["c_min"], info["c_max"]
+        self.c_min, self.c_max = lo, hi
+        self.span = hi - lo
+        self.i_max = None
+        if kind == "ideal":
+            self.passive_command = (self.c_s - lo) / self.span
+        else:
+            self.i_max = float(self._dampers[self.axle_names[0]].command_max)
+            self.passive_command = np.clip((self.c_s - lo) / self.span, 0.0, 1.0)
+        self._sel = [np.nonzero(self.axle_index == j)[0] for j in range(len(self.axle_names))]
+
+    def reset(self) -> None:
+        """Reset the MR models' internal states (the ideal damper has none)."""
+        for d in self._dampers.values():
+            d.reset()
+
+    def tension(self, u, defl_ext, v_ext, dt: float) -> np.ndarray:
+        """Semi-active damper tension [N] per corner for command ``u`` at the plant's state now."""
+        if self.kind == "ideal":
+            return (self.c_s + (u - self.passive_command) * self.span) * v_ext
+        f = np.empty(len(self.corners))
+        for j, a in enumerate(self.axle_names):
+            s = self._sel[j]
+            f[s] = self._dampers[a].step(defl_ext[s], v_ext[s], dt, u[s] * self.i_max)
+        return f
+
+    def correction(self, u, defl_comp, rate_comp, dt: float) -> np.ndarray:
+        """Actuator value ``F − c_s v_ext`` [N] from the leaf compression [m] and its rate [m/s].
+
+        For the ideal damper this is ``−(u − u_p)(c_max − c_min) v_ext`` computed as such, so
+        ``u = u_p`` writes ±0 exactly.
+        """
+        if self.kind == "ideal":
+            return ((u - self.passive_command) * self.span) * (-rate_comp)
+        return self.tension(u, -defl_comp, -rate_comp, dt) + self.c_s * rate_comp
+
+
+class PolicyPlugin:
+    """A truck damper plugin (:class:`truckride.truck.plugin.DamperPlugin`) running a linear policy.
+
+    Works in the Python loop and in the batch engine (corners of many trucks, axle-major): the
+    ECU's :class:`~truckride.control.SensorModel` over all corners, the policy, the ideal damper's
+    correction ``F − c_s v_ext`` (:class:`CornerDampers`).
+
+    Parameters
+    ----------
+    policy : truckride.control.linear_policy.LinearPolicy or None
+        None with ``thetas``: one θ per truck (training populations).
+    params : VehicleParams
+    thetas : ndarray, shape (n_trucks, n_axles, 6), optional
+    sensors : callable, optional
+        ``sensors() -> SensorModel`` (default noise-free).
+    """
+
+    def __init__(self, policy, params, *, thetas=None, sensors=None, damper: str = "ideal", log: bool = False):
+        self.policy = policy
+        self.params = params
+        self.keep_log = bool(log)
+        self.thetas = None if thetas is None else np.asarray(thetas, dtype=float)
+        self._sensors = sensors
+        self.damper = policy.damper if policy is not None else damper
+
+    def reset(self, info) -> None:
+        from truckride.control import SensorModel
+        from truckride.control.linear_policy import FEATURES, LinearPolicy
+
+        corners = list(info.corners)
+        self.dampers = CornerDampers(self.params, corners, self.damper)
+        ai = self.dampers.axle_index
+        n_trucks = int(getattr(info, "n_trucks", 1))
+        if self.thetas is not None:
+            if self.thetas.shape[0] != n_trucks or self.thetas.shape[1:] != (len(self.dampers.axle_names), len(FEATURES)):
+                raise InputError(f"thetas must have shape ({n_trucks}, {len(self.dampers.axle_names)}, {len(FEATURES)}), "
+                                 f"got {self.thetas.shape}")
+            # axle-major order: within an axle's block, trucks follow each other with that axle's corners
+            truck = np.empty(len(corners), dtype=np.intp)
+            for j in range(len(self.dampers.axle_names)):
+                idx = np.nonzero(ai == j)[0]
+                truck[idx] = np.arange(idx.size) // (idx.size // n_trucks)
+            self._theta_c = self.thetas[truck, ai]
+        else:
+            if list(self.policy.axles) != list(self.dampers.axle_names):
+                raise InputError(f"the policy is for axles {self.policy.axles}, the truck has {self.dampers.axle_names}")
+            self._theta_c = self.policy.theta[ai]
+        self.sensors = self._sensors() if self._sensors is not None else SensorModel()
+        self.sensors.reset(len(corners), info.control_period)
+        self._dt = float(info.control_period)
+        self._command = LinearPolicy.command
+        self.corners = corners
+        self.log = {"u": [], "f_delivered": [], "v_ext": []}
+
+    def step(self, t: float, meas):
+        d = self.dampers
+        m = self.sensors.measure(t, meas.body_acc_z, meas.wheel_acc_z, -meas.deflection, -meas.deflection_rate)
+        u = self._command(self._theta_c, d.c_s, d.c_min, d.span, m.body_acc, m.wheel_acc, m.defl, m.v_rel,
+                                 m.body_vel, m.wheel_vel)
+        f = d.tension(u, -meas.deflection, -meas.deflection_rate, self._dt)
+        self.sensors.applied(f)
+        if self.keep_log:
+            lg = self.log
+            lg["u"].append(u)
+            lg["f_delivered"].append(np.array(f, dtype=float))
+            lg["v_ext"].append(-meas.deflection_rate)
+        return d.correction(u, meas.deflection, meas.deflection_rate, self._dt)
+
+    def summary(self) -> dict:
+        """Per corner as :meth:`SemiActivePlugin.summary`: the share of
+        steps with the command at an end of [0, 1] ("clipped"), mean and peak |F| [N], least F·v [W]."""
+        if not self.log["u"]:
+            raise InputError("the policy plugin has no log (build it with log=True and run it first)")
+        u, f, v = (np.array(self.log[k]) for k in ("u", "f_delivered", "v_ext"))
+        p = f * v
+        return {c: {"clipped_share": float(((u[:, i] <= 0.0) | (u[:, i] >= 1.0)).mean()),
+                    "mean_abs_force_N": float(np.abs(f[:, i]).mean()), "peak_abs_force_N": float(np.abs(f[:, i]).max()),
+                    "min_power_W": float(p[:, i].min())} for i, c in enumerate(self.corners)}
+
+
+def policy_plugin(path, params, *, sensors=None, log: bool = False) -> PolicyPlugin:
+    """The damper plugin of a policy file (``truckride drive --controller policy:FILE``).
+
+    Parameters
+    ----------
+    path : str or Path
+        JSON written by :meth:`~truckride.control.linear_policy.LinearPolicy.save` (``truckride learn``).
+    params : VehicleParams
+        The truck; its axles must match the policy's.
+
+    Raises
+    ------
+    InputError
+        Missing or malformed file, another observation layout or axle set (one line).
+    """
+    from truckride.control.linear_policy import LinearPolicy
+
+    pol = LinearPolicy.load(path, axles=[a.name for a in params.axles])
+    return PolicyPlugin(pol, params, sensors=sensors, log=log)

@@ -19,9 +19,10 @@ import numpy as np
 
 from truckride._validate import choice, in_range, positive
 from truckride.errors import InputError, UnstableSimulationError
+from truckride.truck.addresses import TruckAddresses
 from truckride.truck.components import FancherLeaves, LoadScaledSprings
 
-__all__ = ["TruckSetup", "TireSchedule", "VELOCITY_LIMIT", "TIRE_MODELS", "place_road", "site_channel"]
+__all__ = ["TruckSetup", "TireSchedule", "VELOCITY_LIMIT", "TIRE_MODELS", "place_road"]
 
 #: roads a tire can follow: the parameter set's ``TireParams.envelope`` values and the fixed-footprint patch
 TIRE_MODELS = ("point", "patch", "cam", "radial")
@@ -44,11 +45,6 @@ def place_road(params, speed: float, duration: float, hf_x0: float, hf_x1: float
             f"({speed * duration:.1f} m travelled + wheelbase + margins), it ends at {hf_x1:.1f} m"
         )
     return x_start
-
-
-def site_channel(site: str) -> str:
-    """Channel stem of an accelerometer site (``seat_imu`` → ``seat``)."""
-    return site[:-4] if site.endswith("_imu") else site
 
 
 class TruckSetup:
@@ -201,82 +197,22 @@ class TruckSetup:
 
     # ------------------------------------------------------------------ indices
     def _cache_indices(self):
-        import mujoco
-
         m = self.model
-
-        def aid(n):
-            return mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n)
-
-        self.xdof = int(m.joint("truck_x").dofadr[0])
-        # the rolling frame of the longitudinal slip patches moves at the set speed like truck_x
-        # (the road's frame: neither a free dof nor one the static solve moves); −1 without it
-        rj = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "rolling_frame_x")
-        self.rolling_dof = int(m.jnt_dofadr[rj]) if rj >= 0 else -1
-        self.free_dofs = np.array([i for i in range(m.nv) if i not in (self.xdof, self.rolling_dof)])
-        # per corner: the rolling tire's lateral contact patch dof and qpos address (−1: standing tire)
-        jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"tire_patch_{c}_y") for c in self.corners]
-        self.patch_dof = np.array([int(m.jnt_dofadr[j]) if j >= 0 else -1 for j in jid], dtype=np.intp)
-        self.patch_qadr = np.array([int(m.jnt_qposadr[j]) if j >= 0 else -1 for j in jid], dtype=np.intp)
-        # the static solve holds the lateral patches on their lane lines (standing tires; their weak
-        # lane springs alone would leave the lateral problem nearly singular); the longitudinal ones
-        # follow their contact points (truck_x is held: their carcass springs make them determinate)
-        self.static_dofs = np.array([i for i in self.free_dofs if i not in set(self.patch_dof.tolist())])
-        self.drive_act = aid("drive_speed")
-        self.damper_act = np.array([aid(f"damper_{c}") for c in self.corners], dtype=np.intp)
-        self.defl_adr = np.array([self.sensor_adr(f"leaf_{c}_defl") for c in self.corners], dtype=np.intp)
-        self.vel_adr = np.array([self.sensor_adr(f"leaf_{c}_vel") for c in self.corners], dtype=np.intp)
-        self.tire_adr = np.array([self.sensor_adr(f"tire_{c}_force") for c in self.corners], dtype=np.intp)
-        self.leaf_ids = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, f"leaf_{c}") for c in self.corners],
-                                 dtype=np.intp)
-        # leaf spring force k (δ − rest) for either leaf model (sae3: the rate sits in the link joints)
-        self.leaf_k = np.array([self.truck_spec.leaf_rate[c] for c in self.corners])
-        self.leaf_c = m.tendon_damping[self.leaf_ids].copy()
-        self.leaf_L0 = np.array([self.truck_spec.leaf_rest[c] for c in self.corners])
-        self.leaf_row = {int(t): k for k, t in enumerate(self.leaf_ids)}
-        self.speed_adr = self.sensor_adr("truck_speed")
-        self.acc_sites = list(self.truck_spec.sensor_sites)
-        self.acc_adr = np.array([self.sensor_adr(f"{s}_acc") for s in self.acc_sites], dtype=np.intp)
-        # per corner: the z reading of the frame accelerometer above its axle and of the axle (ECU inputs)
-        stem = [site_channel(s) for s in self.acc_sites]
-
-        def z_of(site):
-            return int(self.acc_adr[stem.index(site)]) + 2 if site in stem else -1
-
-        axles = [c.rsplit("_", 1)[0] for c in self.corners]
-        self.body_z_adr = np.array([z_of(f"frame_{a}") for a in axles], dtype=np.intp)
-        self.wheel_z_adr = np.array([z_of(f"axle_{a}") for a in axles], dtype=np.intp)
-
-        def vz_of(a):  # world-frame vertical velocity of the frame above the axle (exact ẋ1)
-            i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"frame_{a}_vel")
-            return int(m.sensor_adr[i]) + 2 if i >= 0 else -1
-
-        self.body_vz_adr = np.array([vz_of(a) for a in axles], dtype=np.intp)
-        self.warn_ids = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
-                                          mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADCTRL)]
-        self._warn_ids = np.array(self.warn_ids, dtype=np.intp)
-        # the scheduled actuators: the tires, then their longitudinal forces (BuildOptions.tire_fx)
-        fx = [aid(f"tire_{c}_fx") for c in self.corners]
-        self.fx_act = np.array([a for a in fx if a >= 0], dtype=np.intp)
-        if 0 < self.fx_act.size < len(self.corners):  # pragma: no cover - the builder adds all or none
-            raise InputError("the truck has longitudinal tire forces on some corners only")
-        self.sched_act = np.concatenate([self.tires.act, self.fx_act]).astype(np.intp)
+        #: every address the engines read, looked up once (truckride.truck.addresses)
+        self.adr = TruckAddresses(m, self.corners, self.truck_spec, self.tires.act)
         self._fz0 = np.zeros(len(self.corners))
         # the tire springs that follow the vertical loads every period (lateral, longitudinal slip)
         # and the Fancher leaves' friction after every step: components with begin/step
-        fy = [aid(f"tire_{c}_fy") for c in self.corners]
-        self.fy_act = np.array([a for a in fy if a >= 0], dtype=np.intp)
         friction = {a.name: a.tire.friction for a in self.params.axles}
-        self.springs = LoadScaledSprings(m, self.corners, self.patch_dof, self.patch_qadr, friction)
-        fr = [aid(f"leaf_{c}_fric") for c in self.corners]
-        self.fric_act = np.array([a for a in fr if a >= 0], dtype=np.intp)
-        self.leaves = (FancherLeaves(m, self.params, self.corners, self.leaf_ids, self.fric_act, self.truck_spec.leaf_rate,
-                                     self.truck_spec.leaf_rest) if self.fric_act.size else None)
+        a = self.adr
+        self.springs = LoadScaledSprings(m, self.corners, self.tires.act, a.patch_dof, a.patch_qadr, friction)
+        self.leaves = (FancherLeaves(m, self.params, self.corners, a.leaf_ids, a.fric_act, self.truck_spec.leaf_rate,
+                                     self.truck_spec.leaf_rest) if a.fric_act.size else None)
 
     @property
     def lateral(self) -> bool:
         """The truck has lateral tire springs (lateral freedom)."""
-        return bool(self.fy_act.size)
+        return bool(self.adr.fy_act.size)
 
     @property
     def load_scaled(self) -> bool:
@@ -320,13 +256,10 @@ class TruckSetup:
             step(d.ten_length, d.ctrl, d.qvel)
 
     def sensor_adr(self, name: str) -> int:
-        """Address of sensor ``name`` in ``sensordata``."""
-        import mujoco
+        """Address of sensor ``name`` in ``sensordata`` (:func:`truckride.truck.addresses.sensor_adr`)."""
+        from truckride.truck.addresses import sensor_adr
 
-        i = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, name)
-        if i < 0:
-            raise InputError(f"the truck has no sensor {name!r}")
-        return int(self.model.sensor_adr[i])
+        return sensor_adr(self.model, name)
 
     def friction_rows(self, d=None):
         """(efc rows, corner index, nefc) of the leaves' friction-loss constraints now."""
@@ -335,7 +268,7 @@ class TruckSetup:
         d = self.data if d is None else d
         n = d.nefc
         rows = np.nonzero(d.efc_type[:n] == mujoco.mjtConstraint.mjCNSTR_FRICTION_TENDON)[0]
-        keep = [(int(r), self.leaf_row[int(d.efc_id[r])]) for r in rows if int(d.efc_id[r]) in self.leaf_row]
+        keep = [(int(r), self.adr.leaf_row[int(d.efc_id[r])]) for r in rows if int(d.efc_id[r]) in self.adr.leaf_row]
         r = np.array([a for a, _ in keep], dtype=np.intp)
         c = np.array([b for _, b in keep], dtype=np.intp)
         return r, c, n
@@ -344,11 +277,11 @@ class TruckSetup:
         """Raise on a MuJoCo warning, a non-finite state or a velocity blow-up (one vectorised
         test per call: ~2 µs)."""
         d = self.data if d is None else d
-        v = np.abs(d.qvel[self.free_dofs]).max()
-        if d.warning.number[self._warn_ids].any() or not v <= VELOCITY_LIMIT:  # `not <=` catches NaN
+        v = np.abs(d.qvel[self.adr.free_dofs]).max()
+        if d.warning.number[self.adr.warn_array].any() or not v <= VELOCITY_LIMIT:  # `not <=` catches NaN
             import mujoco
 
-            for w in self.warn_ids:
+            for w in self.adr.warn_ids:
                 if d.warning[w].number:
                     raise UnstableSimulationError(
                         f"MuJoCo went unstable at t = {d.time:.4g} s ({mujoco.mjtWarning(w).name}); "
@@ -368,27 +301,27 @@ class TruckSetup:
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         self.springs.restore(m)  # the patches' slip damping at the static load (a previous run scaled it)
-        d.qvel[self.xdof] = self.speed
-        if self.rolling_dof >= 0:
-            d.qvel[self.rolling_dof] = self.speed
-        d.ctrl[self.drive_act] = self.speed
+        d.qvel[self.adr.xdof] = self.speed
+        if self.adr.rolling_dof >= 0:
+            d.qvel[self.adr.rolling_dof] = self.speed
+        d.ctrl[self.adr.drive_act] = self.speed
         # solve with the tires as plain linear springs (no lift-off clipping): an unloaded start
         # guess on a rough road would otherwise drop a tire's stiffness from Newton's matrix
         act = self.tires.act
         road_update = (self._patch_update if self.tire_model != "point" and self.tires.sampler is not None
                        else self.tires.update)
         update = road_update
-        if self.fx_act.size:  # the longitudinal forces act at rest too: F_x = −F_z s with the loads now
+        if self.adr.fx_act.size:  # the longitudinal forces act at rest too: F_x = −F_z s with the loads now
 
             def update(d):
                 road_update(d)
-                d.ctrl[self.fx_act] = -d.actuator_force[act] * self.tires.slope
+                d.ctrl[self.adr.fx_act] = -d.actuator_force[act] * self.tires.slope
         limited = m.actuator_forcelimited[act].copy()
         m.actuator_forcelimited[act] = 0
         self.tires.station_x = self._hub_build_x  # a lateral truck reads the road at its hubs as built
         self._static_road = (None,)  # read afresh each reset (the field may have been edited)
         try:
-            res = solve_equilibrium(m, d, self.static_dofs, update)
+            res = solve_equilibrium(m, d, self.adr.static_dofs, update)
             update(d)
         finally:
             m.actuator_forcelimited[act] = limited
@@ -396,17 +329,17 @@ class TruckSetup:
         mujoco.mj_forward(m, d)
         if np.any(d.actuator_force[self.tires.act] <= 0):
             raise UnstableSimulationError("a tire carries no load at static equilibrium (lift-off at rest)")
-        if self.fx_act.size:  # exactly the schedule's first row, −F_z0 s (a run starts without a jolt)
-            d.ctrl[self.fx_act] = -d.actuator_force[self.tires.act] * self.tires.slope
+        if self.adr.fx_act.size:  # exactly the schedule's first row, −F_z0 s (a run starts without a jolt)
+            d.ctrl[self.adr.fx_act] = -d.actuator_force[self.tires.act] * self.tires.slope
             mujoco.mj_forward(m, d)
         sd = d.sensordata
-        self._static_acc = np.array([sd[a:a + 3] for a in self.acc_adr])
-        self._static_defl = sd[self.defl_adr].copy()
+        self._static_acc = np.array([sd[a:a + 3] for a in self.adr.acc_adr])
+        self._static_defl = sd[self.adr.defl_adr].copy()
         self.static_sensordata = sd.copy()
         # energy audit (truckride.truck.energy): the state every run starts from (its stored energy)
         self.reset_state = (d.qpos.copy(), d.qvel.copy())
         self._fz0 = d.actuator_force[self.tires.act].copy()  # static tire loads [N] (tire_fx, lateral)
-        self.springs.begin(self.tires.act, self._fz0)  # the friction limit follows the static loads
+        self.springs.begin(self._fz0)  # the friction limit follows the static loads
         if self.leaves is not None:
             self.leaves.begin(d.ten_length)
         return res
@@ -453,7 +386,7 @@ class TruckSetup:
         forces F_x = −F_z0 · slope (F_z0 the static tire loads of the last :meth:`reset`)."""
         t = self.tires
         u = t.k * (z + t.r0) + t.c * self.speed * slope
-        if not self.fx_act.size:
+        if not self.adr.fx_act.size:
             return u
         return np.concatenate([u, -self._fz0 * np.asarray(slope)], axis=-1)
 
@@ -474,7 +407,7 @@ class TruckSetup:
             self._static_road = (key, self.road_at(x, y))
         z, sx = self._static_road[1]
         t.z_road[:], t.slope[:] = z, sx
-        d.ctrl[t.act] = t.k * (z + t.r0) + t.c * float(d.qvel[self.xdof]) * sx
+        d.ctrl[t.act] = t.k * (z + t.r0) + t.c * float(d.qvel[self.adr.xdof]) * sx
 
     def trace_every(self, trace_rate: float | None) -> int:
         """Control periods between video frames for ``trace_rate`` [Hz] (0: no trace); InputError

@@ -2,7 +2,8 @@
 
 * :func:`segment_convergence` — frame mode errors and MAC against the analytic beam vs ``n``.
 * :func:`max_stable_timestep` — the largest step for which the linearised one-step map of the
-  bare frame (``mjd_transitionFD``) has spectral radius ≤ 1, found by bisection.  This is the
+  bare frame (``mjd_transitionFD``, :func:`truckride.truck.timestep.spectral_radius`) has spectral
+  radius ≤ 1, found by bisection.  This is the
   exact linear stability limit of MuJoCo's integrator on this model, not an estimate from
   ``2/ω_max``.
 
@@ -15,6 +16,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+
+# the one-step map's eigenvalues are the time-step choice's (truckride.truck.timestep owns them)
+from truckride.truck.timestep import linear_truck, one_step_eigenvalues, spectral_radius
 
 __all__ = ["structural_damping_for_ratio", "segment_convergence", "spectral_radius", "one_step_eigenvalues", "max_stable_timestep",
            "truck_spectral_radius", "timestep_accuracy"]
@@ -41,26 +45,6 @@ def segment_convergence(frame, counts=(4, 6, 8, 10, 12, 16, 20), scheme: str = "
             "twist_error": c.twist_error, "twist_mac": c.twist_mac, "omega_max": c.omega_max,
         })
     return rows
-
-
-def one_step_eigenvalues(m, d, timestep: float):
-    """Eigenvalues of MuJoCo's linearised one-step map at ``timestep`` [s] (``mjd_transitionFD``)."""
-    import mujoco
-
-    old = m.opt.timestep
-    m.opt.timestep = timestep
-    try:
-        n = 2 * m.nv + m.na
-        A = np.zeros((n, n))
-        mujoco.mjd_transitionFD(m, d, 1e-6, True, A, None, None, None)
-    finally:
-        m.opt.timestep = old
-    return np.linalg.eigvals(A)
-
-
-def spectral_radius(m, d, timestep: float) -> float:
-    """Spectral radius of MuJoCo's linearised one-step map at ``timestep`` [s]."""
-    return float(np.max(np.abs(one_step_eigenvalues(m, d, timestep))))
 
 
 def max_stable_timestep(frame, n: int, integrator: str = "implicitfast", zeta1: float = 0.0,
@@ -98,14 +82,13 @@ def max_stable_timestep(frame, n: int, integrator: str = "implicitfast", zeta1: 
 def truck_spectral_radius(params, timestep: float, integrator: str | None = None, n_segments: int | None = None) -> float:
     """Spectral radius of the full truck's one-step map at static equilibrium (flat road, leaf friction off)."""
     from truckride.truck.options import BuildOptions
-    from truckride.truck.timestep import _linear_truck
 
     kw = {}
     if integrator:
         kw["integrator"] = integrator
     if n_segments:
         kw["n_segments"] = n_segments
-    m, d = _linear_truck(params, BuildOptions(**kw))
+    m, d = linear_truck(params, BuildOptions(**kw))
     return spectral_radius(m, d, timestep)
 
 

@@ -12,18 +12,17 @@ checks live in one module per group: ``checks_frame_modes``, ``checks_pitch_plan
 True
 """
 
-from truckride.validate.core import (
-           GROUPS,
-           KINDS,
-           Check,
-           CheckResult,
-           Context,
-           NotAvailable,
-           check,
-           registered,
-)
-from truckride.validate.report import write_report
-from truckride.validate.runner import ValidationRun, load_checks, run_checks
+from truckride._lazy import lazy_exports
+
+# public name -> submodule, imported on first use (truckride._lazy): the checks and the report
+# (numpy, matplotlib) load when a run asks for them
+_EXPORTS = {
+    "core": ("GROUPS", "KINDS", "Check", "CheckResult", "Context", "NotAvailable", "check", "registered"),
+    "report": ("write_report",),
+    "runner": ("ValidationRun", "load_checks", "run_checks"),
+}
 
 __all__ = ["GROUPS", "KINDS", "Check", "CheckResult", "Context", "NotAvailable", "check", "registered", "run_checks",
            "load_checks", "ValidationRun", "write_report"]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -14,7 +14,7 @@ compared with
   :mod:`truckride.flex_chassis.fe_beam` (200 elements, converged to ~1e-9) and, when the optional
   ``openseespy`` package imports, OpenSees (``elasticBeamColumn`` elements, consistent mass).
 
-Tolerances: issue 4 requires the first three bending modes and the first torsion mode within
+Tolerances: the requirement is the first three bending modes and the first torsion mode within
 2 % of the analytic beam at the default segment count with MAC ≥ 0.99; the convergence study
 must show the error falling at least as N⁻² (the Hencky chain is the central-difference
 discretisation of the beam equation, second order; Wang et al. 2015).
@@ -32,8 +32,8 @@ from truckride.validate.core import NotAvailable, check
 
 __all__: list[str] = []
 
-TOL_FREQ = 0.02  #: issue 4: 3 bending + 1 torsion mode within 2 % at the default N
-TOL_MAC = 0.99  #: issue 4: MAC >= 0.99
+TOL_FREQ = 0.02  #: the requirement: 3 bending + 1 torsion mode within 2 % at the default N
+TOL_MAC = 0.99  #: the requirement: MAC >= 0.99
 N_STATIONS = 41
 
 
@@ -77,7 +77,7 @@ def bare_frame_default(ctx):
             f"{pname} frame, N={DEFAULT_SEGMENTS}: lowest MAC of bending 1–3 and torsion 1", float(macs.min()),
             f">= {TOL_MAC}", f"analytic shapes at {N_STATIONS} stations (torsion: segment centres)",
             macs.min() >= TOL_MAC, details={"bend_mac": c.bend_mac, "twist_mac": c.twist_mac},
-            notes="Issue 4 requirement (2 %, MAC ≥ 0.99). The bending MAC compares the rigid segments' piecewise-linear "
+            notes="The frame requirement (2 %, MAC ≥ 0.99). The bending MAC compares the rigid segments' piecewise-linear "
                   "deflection with the smooth beam shape, so it stays below 1 even for exact frequencies."))
     return out
 
@@ -288,7 +288,7 @@ def loaded_frame(ctx):
     items, and the pitch-plane modal model's loaded frame against the same physics.
 
     The welded-item chain is what is checked: the realistic set's cargo body (on subframe mounts in
-    the truck) is welded here as the spread payload it used to be
+    the truck) is welded here as a spread payload
     (:meth:`~truckride.params.VehicleParams.with_welded_body`: 12.05 t over 5.2 m at z = 1.5 m, beside
     the 0.9 t subframe), the welded-payload option the thesis set uses."""
     import scipy.linalg
@@ -359,9 +359,9 @@ def loaded_frame(ctx):
                                 "of mass and rotary inertia μ·z² (13 t × 1.5² = 29 000 kg·m² spread over 5.2 m) with "
                                 "its excess pitch inertia at its centre, by assumed modes with static corrections "
                                 "(incl. a point-force shape at each end of the stretch, where the rotary inertia "
-                                "steps). Before this (items on the axis) it gave 7.25, 13.81, 24.42 Hz, +64 / +67 / "
-                                "+67 % off; now it converges to the independent FE beam (Hermite, 400 elements) to "
-                                "~1e-5 (tests/modal/test_as_built_frame.py)."))
+                                "steps). It converges to the independent FE beam (Hermite, 400 elements) to "
+                                "~1e-5 (tests/modal/test_as_built_frame.py); with the items on the axis the "
+                                "modes come out +64 / +67 / +67 % high."))
     return out
 
 
@@ -471,22 +471,21 @@ def loaded_truck_modes(ctx):
                                     "MuJoCo's roll/torsion modes and its axle wind-up modes (SAE leaf; "
                                     + ", ".join(f"{x:.1f}" for x in windup)
                                     + " Hz), which the modal model's heave-only axles cannot have. "
-                                    f"{n_close} of {err.size} modes agree within 0.5 %. The earlier −5 % on the "
-                                    "cab-pitch mode (1.401 vs 1.475 Hz) was the modal model's omission: MuJoCo's cab "
+                                    f"{n_close} of {err.size} modes agree within 0.5 %. The cab-pitch mode needs the "
+                                    "modal cab's carried items (without them −5 %, 1.401 vs 1.475 Hz): MuJoCo's cab "
                                     "pitches about its mount-plane hinge and carries seat (0.8 m), cushion (0.9 m) and "
                                     "the 80 kg driver (1.0–1.8 m) above it, so they move fore-aft with the cab's pitch: "
                                     "1215 kg·m² about the hinge in MuJoCo's mass matrix against 1000 kg·m² in the "
                                     "vertical-only modal cab (1173 with carried=True, the rest being the horizontal "
                                     "lever about the hinge, which the modal model has through its coordinates)."
                               if what.startswith("body") else
-                              "With the realistic set's cargo body on its four subframe mount pairs (issue 11 §1; the same body "
+                              "With the realistic set's cargo body on its four subframe mount pairs (the same body "
                               "on the same mounts in the modal model, carried fore-aft at the rearmost pair) frame bending 1 "
                               "agrees: 10.40 vs 10.51 Hz (−1.1 %). Bending 2 misses the 2 % by 0.3 point: 29.50 vs 30.19 Hz "
                               "(−2.3 %), MuJoCo's N = 10 chain on the light frame between the mounts (0.9 m segments; its "
-                              "modal twin lies just above 30 Hz and is taken up to 37.5 Hz). Before the body went on "
-                              "mounts (welded payload) this row measured +5.3 % on bending 3 (~24 Hz), which mixed with "
-                              "the SAE leaf's axle wind-up modes, 22–24 Hz, that the modal model's heave-only axles do not "
-                              "have. Modes are paired first where they agree within 0.5 % (the driver's), the rest in "
+                              "modal twin lies just above 30 Hz and is taken up to 37.5 Hz). The SAE leaf's axle "
+                              "wind-up modes (22–24 Hz) are MuJoCo's only: the modal model's axles are heave-only. "
+                              "Modes are paired first where they agree within 0.5 % (the driver's), the rest in "
                               "frequency order. Not loosened: an axle wind-up DOF in the modal model (owner: "
                               "modal) or a finer MuJoCo frame would be needed."))
     return out

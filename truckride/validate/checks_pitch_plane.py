@@ -27,8 +27,7 @@ Two variants, same tolerances:
   model), items above the neutral axis (m·z² and the surge coupling in the modal model).  What
   differences remain are reported; the tolerance is not widened.  The seat only is not as built:
   both variants take the frictionless, stop-less linear seat (:func:`linear_seat`), the seat the
-  modal model has (issue 11 §4: the seat's Coulomb friction and end-stops are not linearised
-  there); the seat hardware is judged in the ``realism`` group and ``tests/truck/test_truck_seat.py``.
+  modal model has (the seat's Coulomb friction and end-stops are not linearised there); the seat hardware is judged in the ``realism`` group and ``tests/truck/test_truck_seat.py``.
 
 Tolerances (a priori): 5 % on a_w at seat, head and cab floor (isolated from the frame's
 bending modes by cab mounts and seat; what remains is MuJoCo's 3-D roll coupling of the offset
@@ -222,8 +221,8 @@ def as_built(ctx):
         "weight at height), the truck's surge on the MuJoCo speed servo (M/0.05 s), and the leaves' Coulomb "
         "friction (2 kN front, 6 kN rear) as statistically linearised damping c_eq = sqrt(2/π)·F_f/σ_v at its "
         f"spectral fixed point on this class and speed (c_eq {c.get('front', 0):.0f} / {c.get('rear', 0):.0f} N·s/m; "
-        "tested against the nonlinear F_f·tanh(v/v_ε) simulation to 2 %). Before (items on the axis, no friction, "
-        "cab J about its CG) seat −14.3 %, head −15.3 %, cab floor −25.6 %, frame front −43.5 %, mid −49.9 %, "
+        "tested against the nonlinear F_f·tanh(v/v_ε) simulation to 2 %). Without these (items on the axis, no "
+        "friction, cab J about its CG) the modal model reads seat −14.3 %, head −15.3 %, cab floor −25.6 %, frame front −43.5 %, mid −49.9 %, "
         "rear +25.3 %. What remains is not in the pitch-plane model: MuJoCo's N = 10 frame has loaded bending "
         "mode 2 −3.8 % low (frame_modes group: it moves the frame points' response), the offset seat "
         "(y = 0.5 m) and the side tank (y = 0.65 m) couple roll and torsion, the SAE leaf's axle wind-up; and "
@@ -233,6 +232,5 @@ def as_built(ctx):
                       "pitch_plane_friction_C_80")
     out += _rows(ctx, res, "friction only", figs, notes=(
         "Leaf friction is the only difference from the matched case; the modal model has it as statistically "
-        "linearised damping (fixed point of c_eq = sqrt(2/π)·F_f/σ_v on the spectral path). Before (no friction "
-        "in the modal model) these rows were the matched model against the friction truck."))
+        "linearised damping (fixed point of c_eq = sqrt(2/π)·F_f/σ_v on the spectral path)."))
     return out

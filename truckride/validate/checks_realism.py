@@ -1,8 +1,8 @@
 """Group ``realism``: the ``realistic`` truck against published measurements of real trucks.
 
 The other groups prove *consistency* (MuJoCo against its modal twin, the beam, the standards);
-this one asks whether the numbers are those of a real truck (issue 11, "A reference against
-measured trucks"). Each row compares one quantity of the current ``realistic`` parameter set with
+this one asks whether the numbers are those of a real truck (a reference against measured
+trucks). Each row compares one quantity of the current ``realistic`` parameter set with
 a published measurement or range and names its source (author, year, title, page/table).
 
 Measured values
@@ -24,9 +24,10 @@ Verdicts
     *counted*: pass or fail. A row whose range rests only on memory or on a reading we could not
     verify is **not counted**: the framework has no "info" status, so it is reported as
     ``skipped`` with the measured value, the range and "NOT COUNTED (unverified)" in the reason —
-    a skip is never a pass. Misses are expected and reported as misses: the truck has no lateral
-    or yaw freedom, the cab suspension's rates (four units and a front anti-roll bar, the layout of
-    [12]) are estimates, the seat's friction and end-stops are typical values, UNVERIFIED (issue 11 §1–4).
+    a skip is never a pass. Misses are expected and reported as misses: the truck drives straight
+    ahead, its lateral and yaw freedom resting on the tires' lateral springs alone; the cab
+    suspension's rates (four units and a front anti-roll bar, the layout of [12]) are estimates;
+    the seat's friction and end-stops are typical values, UNVERIFIED.
 
 Running it
     ``truckride validate --group realism`` (full run only: the group's counted rows are literature
@@ -101,7 +102,7 @@ References (verified: text seen via ``search``; UNVERIFIED: from memory)
        frame in a heavy-duty dump vehicle based on an improved stochastic system identification",
        Shock Vib. 2015 (abstract seen): operational frame mode shapes of the running, loaded dump
        truck "between 7 Hz and 40 Hz" — no first-bending figure, so the range stays unverified).
-       Searched again (issue 11 review): "truck frame first torsion mode Hz modal test", "trid heavy
+       Also searched: "truck frame first torsion mode Hz modal test", "trid heavy
        truck frame torsional bending natural frequency" — found only cab body-in-white modal tests
        (Fan, Wang, Zhao, Adv. Mech. Eng. 2015, doi 10.1177/1687814015573782: bare cab, no numbers
        in the abstract), a bare frame on a four-post rig (Sharma, Swaminathan, Allemang, Chauhan,
@@ -196,7 +197,7 @@ SEAT_RANGE = (0.75, 0.91, "SAE 2017-01-1836 (2017), 'Comparing the Whole Body Vi
                           "Seats', abstract [2]: air seats on a predominantly on-road route cut WBV by 9 % and 25 %")
 SEAT_Z_RANGE = (0.4, 2.0, "'Heavy Vehicle Seat Vibration' (2008), summary of an Australian literature review [3]: "
                           "heavy-vehicle drivers z a_w 0.4–2.0 m/s², mean 0.7 (secondary source)")
-# unverified ranges (not counted): searched again for issue 11, no text with a range found (references)
+# unverified ranges (not counted): searched, no text with a range found (references)
 FRAME_BEND_RANGE = (6.0, 12.0, "laden rigid trucks, modal tests, e.g. Ibrahim et al. 1996, Comput. Struct. 58(4) [9]")
 FRAME_TWIST_RANGE = (3.0, 10.0, "laden rigid trucks, modal tests, e.g. Ibrahim et al. 1996, Comput. Struct. 58(4) [9]")
 BODY_RANGE = (1.5, 4.0, "Cebon 1999, Handbook of Vehicle-Road Interaction, ch. 3 [8]; seen as context only: steel "
@@ -355,9 +356,7 @@ def modes_vs_measured(ctx):
              if md["shares"].get("cargo", 0.0) >= 0.1]
     why_frame = ("The box body and cargo (12.05 t) are one rigid body on four subframe mount pairs (two compliant "
                  "rubber mounts behind the cab, two shear plates at the drive axle; rates ESTIMATED, UNVERIFIED), the "
-                 "subframe (0.9 t) bends with the frame (issue 11 §1). Before, the payload was welded to the frame "
-                 "segments at z = 1.5 m: first bending 4.65 Hz, 63 % of its energy fore-aft payload motion, five "
-                 "payload-rocking modes at 1.4–4.5 Hz. Now no mode below 30 Hz is dominated by the body's motion "
+                 "subframe (0.9 t) bends with the frame. No mode below 30 Hz is dominated by the body's motion "
                  "on its mounts; modes with a cargo share >= 0.1 of their energy: "
                  + (", ".join(cargo) if cargo else "none") + ". The frame's own bending stiffness only "
                  "(subframe and body stiffness not added): a lower bound.")
@@ -371,7 +370,8 @@ def modes_vs_measured(ctx):
         ("body", "z", "body (sprung mass) heave", BODY_RANGE, "", False),
         ("body", "pitch", "body (sprung mass) pitch", BODY_RANGE, "", False),
         ("body", "roll", "body roll", ROLL_RANGE,
-         "The roll axis is a fixed hinge at frame height on the centre line; no lateral/yaw freedom (issue 11 §2).",
+         "The body rolls on a hinge at frame height on the centre line (truck_roll); its lateral and yaw freedom "
+         "(truck_y, truck_yaw) rest on the tires' lateral springs.",
          False),
         ("axle front", None, "front axle hop", AXLE_RANGE, axle_note, True),
         ("axle rear", None, "rear axle hop", AXLE_RANGE, axle_note, True),
@@ -393,12 +393,8 @@ def modes_vs_measured(ctx):
     return out
 
 
-#: the cab's modes before issue 11 §3 (four vertical mounts only; realistic set, cargo body) [Hz]
-CAB_FOUR_MOUNT_HZ = {"bounce": 2.20, "pitch": 0.90, "roll": 0.68}
-
-
 def _cab_note(motion: str) -> str:
-    """What suspension the cab has (:class:`~truckride.params.CabParams`) and what it was before."""
+    """What suspension the cab has (:class:`~truckride.params.CabParams`)."""
     from truckride.params import load_params
 
     c = load_params(PARAMS).cab
@@ -408,9 +404,9 @@ def _cab_note(motion: str) -> str:
             "four_point_arb": (f"four spring/damper units (front {c.mount_front_k:.3g}, rear {c.mount_rear_k:.3g} N/m a "
                                f"pair, {c.mount_track:g} m apart) and a front anti-roll bar ({c.front_roll_rate:.3g} "
                                f"N m/rad), the layout of [12]; rates ESTIMATED, UNVERIFIED")}[c.kind]
-    return (f"Cab suspension kind {c.kind!r}: {what} (issue 11 §3). Before (four vertical mounts only) the "
-            f"{motion} mode was {CAB_FOUR_MOUNT_HZ[motion]:.2f} Hz. Roll rate {c.roll_rate:.3g} N m/rad about the "
-            f"mount-plane hinge (springs and bar). No verified frequency range was found for cab modes.")
+    return (f"Cab suspension kind {c.kind!r}: {what}. Roll rate {c.roll_rate:.3g} N m/rad about the "
+            f"mount-plane hinge (springs and bar). No verified frequency range was found for cab {motion} "
+            f"or any cab mode.")
 
 
 # --------------------------------------------------------------------------------------------- drives
@@ -483,8 +479,8 @@ def drives_vs_measured(ctx):
                 "haul-truck drivers, Int. J. Ind. Ergon. 64 (2018) 188–198, Table 2 [6] — off-road mining trucks, "
                 "not comparable to an ISO road", "m/s²", details=r,
                 why="verified range, but off-road mining trucks: not comparable",
-                notes="No verified per-axis x/y figure for on-road trucks was found; the truck has no lateral "
-                      "freedom (issue 11 §2)."))
+                notes="No verified per-axis x/y figure for on-road trucks was found. The truck's lateral and "
+                      "yaw freedom rest on its tires' lateral springs; it drives straight ahead."))
         ratio_y, ratio_x = r["a_w"]["y"] / r["a_w"]["z"], r["a_w"]["x"] / r["a_w"]["z"]
         out.append(_counted(ctx, f"{tag}: seat lateral/vertical a_w ratio y/z", ratio_y, 0.0, 1.0,
                             "NIOSH (CDC Stacks 217143), bus/truck seat-suspension study, abstract [4]: field WBV "
@@ -493,8 +489,9 @@ def drives_vs_measured(ctx):
                                   "y/z < 1, a weak one; the quantitative row below is not counted."))
         out.append(_not_counted(ctx, f"{tag}: seat lateral/vertical a_w ratio y/z (quantitative)", ratio_y,
                                 *LAT_RATIO_MAX, "-", details=r,
-                                notes="Lateral excitation comes only from left/right road incoherence through a "
-                                      "body-roll hinge at frame height; no tyre lateral compliance (issue 11 §2)."))
+                                notes="Lateral excitation comes from left/right road incoherence: it rolls the body "
+                                      "on its hinge at frame height and moves it on the tires' lateral springs "
+                                      "(lateral and yaw freedom); the truck drives straight, so no cornering input."))
         out.append(_counted(ctx, f"{tag}: seat fore-aft/vertical a_w ratio x/z", ratio_x, 0.0, 1.0,
                             "NIOSH (CDC Stacks 217143), abstract [4]: z dominant over x and y", "-", details=r))
         lin = road_drive(road, v, _duration(ctx), linear_seat=True)["seat_on_road"]

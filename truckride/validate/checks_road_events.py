@@ -1,4 +1,4 @@
-"""Group ``road_events``: obstacles, ISO 2631-5:2004 shock evaluation and the enveloping tire (issue 12).
+"""Group ``road_events``: obstacles, ISO 2631-5:2004 shock evaluation and the enveloping tire.
 
 Each row compares a sampled or computed quantity with a reference that does not come from the code
 under test: the closed-form geometry of the cited traffic-calming guidance, Project Chrono's

@@ -41,8 +41,8 @@ a_w of a 20 s and a 300 s drive (full run, one row per set)
     d = ln(a_w,20 / a_w,300) has σ_d = ½ √(1/(B_w T₂₀) + 1/(B_w T₃₀₀)) for independent roads — and
     less where the 20-s road is the start of the 300-s one (positively correlated: the rule is
     conservative).  Tolerance |d| ≤ z σ_d, z = Φ⁻¹(1 − α/(2k)), α = 1 % Bonferroni over the k
-    channels.  This is the defect a user sees: an undamped axle wind-up once gave the default
-    truck's frame_mid a_w 0.83, 0.91 and 1.71 m/s² for 10, 20 and 40 s (now 0.64, 0.69, 0.66).
+    channels.  This is the defect a user sees: an undamped mode (an axle wind-up without its
+    damping) makes a channel's a_w grow with the record's length instead of settling.
 
 Quick subset: the ``realistic`` truck on class C at 60 km/h for 100 s (9 windows), with its default
 longitudinal tire forces and without them: about 10 s.

@@ -45,7 +45,7 @@ from truckride.errors import InputError
 
 __all__ = ["GROUPS", "KINDS", "CheckResult", "NotAvailable", "Check", "Context", "check", "registered", "clear_registry"]
 
-#: Check groups, in report order (issue 6 §1–6).
+#: Check groups, in report order.
 GROUPS = ("frame_modes", "pitch_plane", "driver", "quarter_car", "standards", "road_events", "thesis", "realism",
           "stationarity")
 

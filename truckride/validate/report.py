@@ -2,7 +2,7 @@
 
 Both files are written atomically (:mod:`truckride._io`); figures were already written by the
 checks into ``figures/``.  The Markdown renders on GitHub and in any Markdown viewer; the JSON
-holds every number of every check for scripts (and for the closing note of issue 6).
+holds every number of every check for scripts.
 """
 
 from __future__ import annotations
@@ -29,10 +29,10 @@ GROUP_TITLES = {
     "driver": "3. Driver — MuJoCo seated driver vs linear 7-DOF model vs ISO 5982-style ranges",
     "quarter_car": "4. Quarter car — MuJoCo vs analytic, passive and controlled; invariant points",
     "standards": "5. Standards — ISO 2631-1 / ISO 8041-1 weightings and test signals, ISO 8608 roads",
-    "road_events": "6. Road events — obstacles, ISO 2631-5:2004 shocks, enveloping tire (issue 12)",
+    "road_events": "6. Road events — obstacles, ISO 2631-5:2004 shocks, enveloping tire",
     "thesis": "7. Thesis results — side by side with ours",
-    "realism": "8. Realism — the realistic truck vs published measurements of real trucks (issue 11)",
-    "stationarity": "9. Stationarity — 10 s window r.m.s. of every acceleration channel over long drives (issue 20)",
+    "realism": "8. Realism — the realistic truck vs published measurements of real trucks",
+    "stationarity": "9. Stationarity — 10 s window r.m.s. of every acceleration channel over long drives",
 }
 
 

@@ -27,15 +27,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from truckride._validate import positive_int
 from truckride.errors import InputError
+from truckride.truck.engines.fleet import FleetIndex, check_same_structure
+from truckride.truck.engines.registry import pick_fleet
 from truckride.truck.engines.rollout import (
     batch_stability,
     friction_from_qfrc,
     load_batch_state,
+    rollout_chunks,
     tendon_jacobian,
 )
-from truckride.truck.engines.fleet import FleetIndex, check_same_structure
-from truckride.truck.engines.registry import pick_fleet
 from truckride.truck.plugin import Measurements, PluginInfo
 from truckride.truck.record import RunRecord, to_signals
 
@@ -73,14 +75,12 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
     UnstableSimulationError
         A run went unstable (its index and time in the message).
     """
-    import mujoco
     from mujoco.batch import Batch
 
     setups = list(setups)
     if not setups:
         raise InputError("the batch engine needs at least one run")
-    if isinstance(nthread, bool) or not isinstance(nthread, int) or nthread < 1:
-        raise InputError(f"nthread must be an integer >= 1, got {nthread!r}")
+    positive_int("nthread", nthread)
     check_same_structure(setups)
     if duration is None:
         duration = min(s.duration for s in setups)
@@ -116,23 +116,13 @@ def run_batch_setups(setups, plugin=None, *, duration=None, nthread: int = 2, le
         if leaf_forces:
             rec_qc[i, 0] = s.data.qfrc_constraint
     U = np.stack([t[2] for t in tables])  # (ns, n + 1, nc)
-    tire_act = s0.sched_act
     if plugin is None:
-        ctrl0 = np.array([s.data.ctrl for s in setups])
         record = ["sensordata"] + (["qfrc_constraint"] if leaf_forces else [])
         per = max(1, CHUNK_STEPS // nsub)
-        k = 0
-        while k < n:
-            kp = min(n - k, per)
-            ctrl = np.repeat(ctrl0[:, None, :], kp * nsub, axis=1)
-            ctrl[:, :, tire_act] = np.repeat(U[:, k:k + kp], nsub, axis=1)  # period j's steps use U[j - 1]
-            out = b.rollout(nstep=kp * nsub, control=ctrl, control_spec=int(mujoco.mjtState.mjSTATE_CTRL),
-                            record=record)
+        for k, kp, out in rollout_chunks(b, setups, n, lambda k, kp: U[:, k:k + kp], record, per):
             rec_sd[:, k + 1:k + 1 + kp] = out["sensordata"][:, nsub - 1::nsub]
             if leaf_forces:
                 rec_qc[:, k + 1:k + 1 + kp] = out["qfrc_constraint"][:, nsub - 1::nsub]
-            batch_stability(b, setups, (k + kp) * nsub)
-            k += kp
         engine = f"batch-rollout ({ns} trucks, {nthread} threads)"
     else:
         fleet = FleetIndex(setups)
@@ -172,7 +162,7 @@ def _plugin_loop(b, setups, plugin, fleet, U, n, rec_sd, rec_qc, rec_damp):
     tr, co = fleet.truck, fleet.corner
     # every measured value of every corner in one gather: rows deflection, rate, tire force, body and
     # wheel z acceleration, body z velocity; address -1 (no such sensor) reads 0
-    adr = np.stack([s0.defl_adr, s0.vel_adr, s0.tire_adr, s0.body_z_adr, s0.wheel_z_adr, s0.body_vz_adr])[:, co]
+    adr = np.stack([s0.adr.defl_adr, s0.adr.vel_adr, s0.adr.tire_adr, s0.adr.body_z_adr, s0.adr.wheel_z_adr, s0.adr.body_vz_adr])[:, co]
     ok = adr >= 0
     idx = np.where(ok, adr, 0)
     base = np.where(ok, static[tr, idx], 0.0)
@@ -184,8 +174,8 @@ def _plugin_loop(b, setups, plugin, fleet, U, n, rec_sd, rec_qc, rec_damp):
     step_fn = plugin.step if hasattr(plugin, "step") else plugin
     if hasattr(plugin, "reset"):
         plugin.reset(PluginInfo(list(fleet.names), s0.control_period, s0.speed, s0.params, n_trucks=ns))
-    dmp_cols = s0.damper_act[co]
-    tire_act = s0.sched_act
+    dmp_cols = s0.adr.damper_act[co]
+    tire_act = s0.adr.sched_act
     ctrl[:, tire_act] = U[:, 0]
     dt = s0.control_period
     for k in range(1, n + 1):
@@ -228,8 +218,7 @@ def run_batch(params, roads, *, speed: float, duration: float, options=None, tir
     roads = list(roads)
     if not roads:
         raise InputError("run_batch needs at least one road")
-    if isinstance(nthread, bool) or not isinstance(nthread, int) or nthread < 1:
-        raise InputError(f"nthread must be an integer >= 1, got {nthread!r}")
+    positive_int("nthread", nthread)
     setups = [TruckSetup(params, r, speed=speed, duration=duration, options=options, tire_patch=tire_patch)
               for r in roads]
     if any(abs(s.x_start - setups[0].x_start) > 1e-9 for s in setups):

@@ -183,17 +183,17 @@ def _kernel_state(setups, cpl, rows: int, every: int = 0, n_trace: int = 1):
                   np.array([int(s.data._address) for s in setups], dtype=np.intp), adr,
                   np.array([m0.nsensordata, m0.nu, m0.nv, wnum.shape[0], wnum.strides[0] // 4, m0.nq, m0.ntendon],
                            dtype=np.intp),
-                  int(s0.nsub), np.array(s0.warn_ids, np.intp), f(s0.free_dofs, dtype=np.intp), float(VELOCITY_LIMIT))
-    corners = Corners(index.truck, index.corner, f(s0.damper_act, dtype=np.intp), f(s0.defl_adr, dtype=np.intp),
-                      f(s0.vel_adr, dtype=np.intp),
-                      np.stack([s0.body_z_adr, s0.wheel_z_adr, s0.body_vz_adr]).astype(np.intp),
+                  int(s0.nsub), np.array(s0.adr.warn_ids, np.intp), f(s0.adr.free_dofs, dtype=np.intp), float(VELOCITY_LIMIT))
+    corners = Corners(index.truck, index.corner, f(s0.adr.damper_act, dtype=np.intp), f(s0.adr.defl_adr, dtype=np.intp),
+                      f(s0.adr.vel_adr, dtype=np.intp),
+                      np.stack([s0.adr.body_z_adr, s0.adr.wheel_z_adr, s0.adr.body_vz_adr]).astype(np.intp),
                       f([s.static_sensordata for s in setups], dtype=float))
     if s0.leaves is not None:  # each truck's law constants and friction state (compression from its equilibrium)
         fan_c = [f(np.stack([s.leaves.constants[k] for s in setups]), dtype=float) for k in range(3)]
         lcoef, h = s0.leaves.lcoef, s0.leaves.h
-        leaves = Leaves(True, f(s0.leaf_ids, dtype=np.intp), lcoef, float(h),
-                        f([s.data.ten_length[s.leaf_ids] for s in setups], dtype=float), np.zeros((ns, nc)),
-                        np.zeros((ns, nc)), *fan_c, f(s0.fric_act, dtype=np.intp))
+        leaves = Leaves(True, f(s0.adr.leaf_ids, dtype=np.intp), lcoef, float(h),
+                        f([s.data.ten_length[s.adr.leaf_ids] for s in setups], dtype=float), np.zeros((ns, nc)),
+                        np.zeros((ns, nc)), *fan_c, f(s0.adr.fric_act, dtype=np.intp))
     else:
         z = np.zeros((ns, 0))
         leaves = Leaves(False, np.zeros(0, np.intp), np.zeros((0, m0.nv)), 0.0, z, z.copy(), z.copy(), z.copy(),
@@ -276,7 +276,7 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
     F, Cn, L, Sp, E, rec, _ = _kernel_state([setup], cpl, C, every, n // every + 1 if every else 1)
     sched = TireSchedule(setup, n, None if keep else C)
     hub_blk, road_blk, U = sched.rows(0, C)
-    act = np.ascontiguousarray(setup.sched_act, dtype=np.intp)
+    act = np.ascontiguousarray(setup.adr.sched_act, dtype=np.intp)
     d.ctrl[act] = U[0]
     if every:
         rec.trace[0] = d.qpos
@@ -300,7 +300,7 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
             # loop of copies cost 10 % of a 10 s drive with the ECU)
             log["t"].extend([(k0 + j) * dt for j in range(r0, rows)])
             log["f_delivered"].extend(rec_fdel[r0:rows].copy())
-            log["v_ext"].extend(-rec_sd[r0:rows][:, setup.vel_adr])
+            log["v_ext"].extend(-rec_sd[r0:rows][:, setup.adr.vel_adr])
             log["clipped"].extend(rec_clip[r0:rows].copy())
         if on_chunk is not None:
             on_chunk(k0, part)
@@ -363,7 +363,7 @@ def run_compiled_fleet(setups, plugin, n: int, tables, *, nthread: int = 2):
     cpl, plug = _packed_ecu(plugin, ns * nc, PluginInfo(list(index.names), s0.control_period, s0.speed, s0.params,
                                                         n_trucks=ns), "the compiled fleet loop")
     F, Cn, L, Sp, E, rec, _ = _kernel_state(setups, cpl, n + 1)
-    R = Schedule(np.ascontiguousarray(np.stack([t[2] for t in tables])), np.ascontiguousarray(s0.sched_act,
+    R = Schedule(np.ascontiguousarray(np.stack([t[2] for t in tables])), np.ascontiguousarray(s0.adr.sched_act,
                                                                                                dtype=np.intp))
     for s, u in zip(setups, R.U, strict=True):
         s.data.ctrl[R.act] = u[0]
@@ -400,7 +400,7 @@ def run_compiled_fleet(setups, plugin, n: int, tables, *, nthread: int = 2):
     if log is not None:
         dt = s0.control_period
         tr, co = index.truck, index.corner
-        va = s0.vel_adr[co]
+        va = s0.adr.vel_adr[co]
         log["t"].extend([j * dt for j in range(1, n + 1)])
         # rows of one gathered block each (fancy indexing copies): the Python ECU's per-period rows
         log["f_delivered"].extend(rec.fdel[tr, 1:n + 1, co].T)

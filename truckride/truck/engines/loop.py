@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from truckride.truck.addresses import site_channel
 from truckride.truck.plugin import Measurements, PluginInfo
 from truckride.truck.record import RunRecord
-from truckride.truck.setup import TireSchedule, site_channel
+from truckride.truck.setup import TireSchedule
 
 __all__ = ["run_loop", "make_measurements"]
 
@@ -31,26 +32,26 @@ def _contiguous(sd, adr, width=1):
 def make_measurements(setup, sd):
     """(Measurements, measure(t)) that refresh the plugin's view of the truck from ``sd`` in place."""
     nc = len(setup.corners)
-    na = len(setup.acc_sites)
+    na = len(setup.adr.acc_sites)
     bw = np.zeros((3, nc))  # body and wheel z acceleration, body z velocity: one gather, one subtraction
     meas = Measurements(t=0.0, corners=list(setup.corners), deflection=np.zeros(nc), deflection_rate=np.zeros(nc),
                         tire_force=np.zeros(nc), body_acc_z=bw[0], wheel_acc_z=bw[1], body_vel_z=bw[2])
     acc_now = np.zeros((na, 3))
-    for k, s in enumerate(setup.acc_sites):
+    for k, s in enumerate(setup.adr.acc_sites):
         meas.acc[site_channel(s)] = acc_now[k]
     static_defl, static_acc = setup._static_defl, setup._static_acc
     ss = setup.static_sensordata
-    bwa = np.stack([setup.body_z_adr, setup.wheel_z_adr, setup.body_vz_adr])  # (3, nc); -1: no such sensor (reads 0)
+    bwa = np.stack([setup.adr.body_z_adr, setup.adr.wheel_z_adr, setup.adr.body_vz_adr])  # (3, nc); -1: no such sensor (reads 0)
     bw_ok = bwa >= 0
     bw_all = bool(bw_ok.all())
     bw_idx = np.where(bw_ok, bwa, 0)
     bw_static = np.where(bw_ok, ss[bw_idx], 0.0)
     bw_static[2] = 0.0  # velocities are not taken relative to the static state (it is rest)
     m_defl, m_vel, m_tire = meas.deflection, meas.deflection_rate, meas.tire_force
-    v_defl, v_vel, v_tire = (_contiguous(sd, setup.defl_adr), _contiguous(sd, setup.vel_adr),
-                             _contiguous(sd, setup.tire_adr))
-    v_acc = _contiguous(sd, setup.acc_adr, 3)
-    acc_idx = setup.acc_adr[:, None] + np.arange(3)[None, :]
+    v_defl, v_vel, v_tire = (_contiguous(sd, setup.adr.defl_adr), _contiguous(sd, setup.adr.vel_adr),
+                             _contiguous(sd, setup.adr.tire_adr))
+    v_acc = _contiguous(sd, setup.adr.acc_adr, 3)
+    acc_idx = setup.adr.acc_adr[:, None] + np.arange(3)[None, :]
     all_views = not any(v is None for v in (v_defl, v_vel, v_tire, v_acc))
 
     def measure(t):
@@ -61,9 +62,9 @@ def make_measurements(setup, sd):
             np.copyto(m_tire, v_tire)
             np.subtract(v_acc, static_acc, out=acc_now)
         else:
-            np.subtract(sd[setup.defl_adr], static_defl, out=m_defl)
-            m_vel[:] = sd[setup.vel_adr]
-            m_tire[:] = sd[setup.tire_adr]
+            np.subtract(sd[setup.adr.defl_adr], static_defl, out=m_defl)
+            m_vel[:] = sd[setup.adr.vel_adr]
+            m_tire[:] = sd[setup.adr.tire_adr]
             np.subtract(sd[acc_idx], static_acc, out=acc_now)
         np.subtract(sd[bw_idx], bw_static, out=bw)
         if not bw_all:
@@ -130,10 +131,10 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
         sched = U = None
     rec_road = np.empty((C, nc))
     rec_hubx = np.empty((C, nc))
-    act = setup.sched_act  # the tires' controls (and their longitudinal forces, BuildOptions.tire_fx)
+    act = setup.adr.sched_act  # the tires' controls (and their longitudinal forces, BuildOptions.tire_fx)
     tire_ctrl = (d.ctrl[int(act[0]):int(act[-1]) + 1]
                  if np.array_equal(act, np.arange(act[0], act[0] + act.size)) else None)
-    dmp = setup.damper_act
+    dmp = setup.adr.damper_act
     damp_ctrl = d.ctrl[int(dmp[0]):int(dmp[-1]) + 1] if np.array_equal(dmp, np.arange(dmp[0], dmp[0] + nc)) else None
     # the truck's constraint rows are the friction losses of the seat (if it has friction: one dof
     # row first) and of the leaves, in a fixed order, so the leaves' block of efc_force is copied

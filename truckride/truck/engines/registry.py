@@ -22,8 +22,8 @@ Every engine records the same rows in the same order (tests/truck/test_truck_eng
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from truckride._validate import choice
 from truckride.errors import InputError
@@ -122,7 +122,7 @@ def _loop_refuse(setup, plugin, scheduled_road):
     if not scheduled_road and setup.tire_model != "point":
         return (f"tire model {setup.tire_model!r} (enveloping) needs the scheduled road; "
                 "use scheduled_road=True")
-    if not scheduled_road and setup.fx_act.size:
+    if not scheduled_road and setup.adr.fx_act.size:
         return "longitudinal tire forces (tire_fx) need the scheduled road; use scheduled_road=True"
     return None
 

@@ -26,8 +26,8 @@ from truckride.errors import InputError, UnstableSimulationError
 from truckride.truck.record import RunRecord
 from truckride.truck.setup import VELOCITY_LIMIT, TireSchedule
 
-__all__ = ["run_rollout", "CHUNK_STEPS", "load_batch_state", "friction_from_qfrc", "batch_stability",
-           "tendon_jacobian"]
+__all__ = ["run_rollout", "rollout_chunks", "CHUNK_STEPS", "load_batch_state", "friction_from_qfrc",
+           "batch_stability", "tendon_jacobian"]
 
 CHUNK_STEPS = 20000  #: physics steps per rollout call (20 s at 1 ms: ~10 MB of records)
 
@@ -53,12 +53,12 @@ def batch_stability(b, setups, steps: int, t_last: float | None = None) -> None:
     for i, s in enumerate(setups):
         err = b.error(i)
         behind = clock[i] < (steps - 0.5) * h
-        v = np.abs(qvel[i, s.free_dofs]).max()
+        v = np.abs(qvel[i, s.adr.free_dofs]).max()
         if err or behind or not v <= VELOCITY_LIMIT:
             why = err or f"velocity beyond {VELOCITY_LIMIT:g}"
             if behind:
                 warn = b.get_data(i).warning
-                names = [mujoco.mjtWarning(w).name for w in s.warn_ids if warn[w].number]
+                names = [mujoco.mjtWarning(w).name for w in s.adr.warn_ids if warn[w].number]
                 why = ", ".join(names) or "a MuJoCo warning stopped it"
             who = f"run {i} of the batch" if len(setups) > 1 else "MuJoCo truck"
             t = t_last if t_last is not None and len(setups) == 1 else float(clock[i])
@@ -82,8 +82,36 @@ def tendon_jacobian(m, tendon_ids) -> np.ndarray:
 
 def friction_from_qfrc(setup, qfrc: np.ndarray) -> np.ndarray:
     """Friction-loss force on each leaf tendon [N] from rows of ``qfrc_constraint`` (= Jᵀ f)."""
-    J = tendon_jacobian(setup.model, setup.leaf_ids)
+    J = tendon_jacobian(setup.model, setup.adr.leaf_ids)
     return np.linalg.lstsq(J.T, np.asarray(qfrc).T, rcond=None)[0].T
+
+
+def rollout_chunks(b, setups, n: int, controls, record, per: int):
+    """Roll the batch ``b`` (loaded with ``setups``' states, :func:`load_batch_state`) out over ``n``
+    control periods, ``per`` at a time, the scheduled actuators driven by ``controls(k, kp)`` —
+    (n_trucks, kp, n_sched), periods k + 1 … k + kp, each period's steps holding the controls
+    written after the period before (the Python loop's order) — and the other controls held.
+    Yields (k, kp, out): ``out`` the rollout's records of ``record`` after stability is checked
+    (:func:`batch_stability`; the clock of a simulation MuJoCo stopped is the error message's t)."""
+    import mujoco
+
+    s0 = setups[0]
+    nsub, act = s0.nsub, s0.adr.sched_act
+    ctrl0 = np.array([s.data.ctrl for s in setups])
+    t_spec = int(mujoco.mjtState.mjSTATE_TIME)
+    record = [*record, t_spec]
+    k = 0
+    while k < n:
+        kp = min(n - k, per)
+        ctrl = np.repeat(ctrl0[:, None, :], kp * nsub, axis=1)
+        ctrl[:, :, act] = np.repeat(controls(k, kp), nsub, axis=1)  # period j's steps use U[j - 1]
+        out = b.rollout(nstep=kp * nsub, control=ctrl, control_spec=int(mujoco.mjtState.mjSTATE_CTRL), record=record)
+        batch_stability(b, setups, (k + kp) * nsub, t_last=float(np.max(out[t_spec][0])))
+        if not np.isfinite(out["sensordata"][:, nsub - 1::nsub]).all():
+            raise UnstableSimulationError("MuJoCo truck went unstable (non-finite sensors); "
+                                          "reduce the time step or check the parameters")
+        yield k, kp, out
+        k += kp
 
 
 def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_forces: bool = True,
@@ -103,7 +131,6 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
     trace_rate : float, optional
         Keep ``qpos`` at this rate [Hz] in ``setup.qpos_trace`` (video); a divisor of the control rate.
     """
-    import mujoco
     from mujoco.batch import Batch
 
     if setup.stepped is not None:
@@ -116,7 +143,6 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
     nsub, nc = setup.nsub, len(setup.corners)
     per = max(1, CHUNK_STEPS // nsub)
     sched = TireSchedule(setup, n, None if keep else per + 1)
-    act = setup.sched_act
     trace = None
     if every:
         trace = np.empty((n // every + 1, m.nq))
@@ -141,22 +167,9 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
         on_chunk(0, part(0, d.sensordata.copy()[None, :], d.qfrc_constraint.copy()[None, :]))
     b = Batch(m, nsim=1, nthread=1, persistent=True)
     load_batch_state(b, [setup])
-    # time: where a simulation that MuJoCo stopped (warning) was when it stopped (the error message's t)
-    t_spec = int(mujoco.mjtState.mjSTATE_TIME)
-    record = ["sensordata", t_spec, "qfrc_constraint"] + (["qpos"] if every else [])
-    ctrl0 = d.ctrl.copy()
-    k = 0
-    while k < n:
-        kp = min(n - k, per)
-        ctrl = np.repeat(ctrl0[None, None, :], kp * nsub, axis=1)
-        U = sched.rows(k, k + kp)[2]
-        ctrl[0][:, act] = np.repeat(U, nsub, axis=0)  # period j's steps use U[j - 1]
-        out = b.rollout(nstep=kp * nsub, control=ctrl, control_spec=int(mujoco.mjtState.mjSTATE_CTRL), record=record)
+    record = ["sensordata", "qfrc_constraint"] + (["qpos"] if every else [])
+    for k, kp, out in rollout_chunks(b, [setup], n, lambda k, kp: sched.rows(k, k + kp)[2][None], record, per):
         sd_rows = out["sensordata"][0, nsub - 1::nsub]
-        batch_stability(b, [setup], (k + kp) * nsub, t_last=float(np.max(out[t_spec][0])))
-        if not np.isfinite(sd_rows).all():
-            raise UnstableSimulationError("MuJoCo truck went unstable (non-finite sensors); "
-                                          "reduce the time step or check the parameters")
         qc_rows = out["qfrc_constraint"][0, nsub - 1::nsub]
         if keep:
             rec_sd[k + 1:k + 1 + kp] = sd_rows
@@ -170,7 +183,6 @@ def run_rollout(setup, duration=None, *, on_chunk=None, keep: bool = True, leaf_
             ks = np.arange(k + 1, k + kp + 1)
             sel = ks % every == 0
             trace[ks[sel] // every] = q[sel]
-        k += kp
     # leave the set-up's data at the final state, as the loop does
     for f in ("qpos", "qvel", "act", "qacc_warmstart"):
         arr = b.bind(f)

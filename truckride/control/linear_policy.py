@@ -1,5 +1,8 @@
 """A small learned semi-active policy: a linear force law in the ECU's sensor signals, clipped.
 
+The law and its file format only; the truck plugin that runs it at each corner is
+:class:`truckride.truck.semi_active.PolicyPlugin` (:func:`~truckride.truck.semi_active.policy_plugin`).
+
 Per corner ``c`` of axle ``a``, from the sensor model's outputs (:data:`FEATURES`, extension
 positive, each scaled to a velocity [m/s] so one gain scale fits all):
 
@@ -28,8 +31,10 @@ import numpy as np
 
 from truckride.errors import InputError
 
-__all__ = ["FEATURES", "LinearPolicy", "PolicyPlugin", "policy_plugin", "act_in_env", "FORMAT"]
+__all__ = ["FEATURES", "POLICY_DAMPERS", "LinearPolicy", "act_in_env", "FORMAT"]
 
+#: Damper models a normalised command maps onto (the envelope a policy is trained for).
+POLICY_DAMPERS = ("ideal", "spencer", "boucwen")
 FORMAT = "truckride-linear-policy"
 FEATURES = ("body_acc", "wheel_acc", "defl", "v_rel", "body_vel", "wheel_vel")
 _SCALE = np.array([1 / (2 * math.pi * 1.5), 1 / (2 * math.pi * 10.0), 2 * math.pi * 1.5, 1.0, 1.0, 1.0])
@@ -90,10 +95,8 @@ def _theta(theta, axles) -> np.ndarray:
 
 
 def _damper(damper) -> str:
-    from truckride.env.dampers import ENV_DAMPERS
-
-    if not isinstance(damper, str) or damper not in ENV_DAMPERS:
-        raise InputError(f"policy damper must be one of {', '.join(ENV_DAMPERS)}, got {_short(damper)}")
+    if not isinstance(damper, str) or damper not in POLICY_DAMPERS:
+        raise InputError(f"policy damper must be one of {', '.join(POLICY_DAMPERS)}, got {_short(damper)}")
     return damper
 
 
@@ -107,7 +110,7 @@ class LinearPolicy:
     axles : list of str
         Axle names in the truck's order.
     damper : str
-        Envelope model the policy was trained for (:data:`truckride.env.dampers.ENV_DAMPERS`).
+        Envelope model the policy was trained for (:data:`POLICY_DAMPERS`).
     training : dict, optional
         Provenance (budget, roads, scores) written to the file.
     """
@@ -196,105 +199,8 @@ class LinearPolicy:
 
 
 def act_in_env(policy: LinearPolicy, task, obs) -> np.ndarray:
-    """The policy's command for a ``ride`` task's observation (uses the task's damper envelope)."""
+    """The policy's command for a ``ride`` task's observation (uses the task's damper envelope:
+    ``task.dampers``, a :class:`truckride.truck.semi_active.CornerDampers`)."""
     d = task.dampers
     th = policy.theta[d.axle_index]
     return LinearPolicy.command(th, d.c_s, d.c_min, d.span, *(np.asarray(obs[k]) for k in FEATURES))
-
-
-class PolicyPlugin:
-    """A truck damper plugin (:class:`truckride.truck.plugin.DamperPlugin`) running a linear policy.
-
-    Works in the Python loop and in the batch engine (corners of many trucks, axle-major): the
-    ECU's :class:`~truckride.control.SensorModel` over all corners, the policy, the ideal damper's
-    correction ``F − c_s v_ext`` (:class:`~truckride.env.dampers.CornerDampers`).
-
-    Parameters
-    ----------
-    policy : LinearPolicy or None
-        None with ``thetas``: one θ per truck (training populations).
-    params : VehicleParams
-    thetas : ndarray, shape (n_trucks, n_axles, 6), optional
-    sensors : callable, optional
-        ``sensors() -> SensorModel`` (default noise-free).
-    """
-
-    def __init__(self, policy, params, *, thetas=None, sensors=None, damper: str = "ideal", log: bool = False):
-        self.policy = policy
-        self.params = params
-        self.keep_log = bool(log)
-        self.thetas = None if thetas is None else np.asarray(thetas, dtype=float)
-        self._sensors = sensors
-        self.damper = policy.damper if policy is not None else damper
-
-    def reset(self, info) -> None:
-        from truckride.control import SensorModel
-        from truckride.env.dampers import CornerDampers
-
-        corners = list(info.corners)
-        self.dampers = CornerDampers(self.params, corners, self.damper)
-        ai = self.dampers.axle_index
-        n_trucks = int(getattr(info, "n_trucks", 1))
-        if self.thetas is not None:
-            if self.thetas.shape[0] != n_trucks or self.thetas.shape[1:] != (len(self.dampers.axle_names), len(FEATURES)):
-                raise InputError(f"thetas must have shape ({n_trucks}, {len(self.dampers.axle_names)}, {len(FEATURES)}), "
-                                 f"got {self.thetas.shape}")
-            # axle-major order: within an axle's block, trucks follow each other with that axle's corners
-            truck = np.empty(len(corners), dtype=np.intp)
-            for j in range(len(self.dampers.axle_names)):
-                idx = np.nonzero(ai == j)[0]
-                truck[idx] = np.arange(idx.size) // (idx.size // n_trucks)
-            self._theta_c = self.thetas[truck, ai]
-        else:
-            if list(self.policy.axles) != list(self.dampers.axle_names):
-                raise InputError(f"the policy is for axles {self.policy.axles}, the truck has {self.dampers.axle_names}")
-            self._theta_c = self.policy.theta[ai]
-        self.sensors = self._sensors() if self._sensors is not None else SensorModel()
-        self.sensors.reset(len(corners), info.control_period)
-        self._dt = float(info.control_period)
-        self.corners = corners
-        self.log = {"u": [], "f_delivered": [], "v_ext": []}
-
-    def step(self, t: float, meas):
-        d = self.dampers
-        m = self.sensors.measure(t, meas.body_acc_z, meas.wheel_acc_z, -meas.deflection, -meas.deflection_rate)
-        u = LinearPolicy.command(self._theta_c, d.c_s, d.c_min, d.span, m.body_acc, m.wheel_acc, m.defl, m.v_rel,
-                                 m.body_vel, m.wheel_vel)
-        f = d.tension(u, -meas.deflection, -meas.deflection_rate, self._dt)
-        self.sensors.applied(f)
-        if self.keep_log:
-            lg = self.log
-            lg["u"].append(u)
-            lg["f_delivered"].append(np.array(f, dtype=float))
-            lg["v_ext"].append(-meas.deflection_rate)
-        return d.correction(u, meas.deflection, meas.deflection_rate, self._dt)
-
-    def summary(self) -> dict:
-        """Per corner as :meth:`truckride.truck.semi_active.SemiActivePlugin.summary`: the share of
-        steps with the command at an end of [0, 1] ("clipped"), mean and peak |F| [N], least F·v [W]."""
-        if not self.log["u"]:
-            raise InputError("the policy plugin has no log (build it with log=True and run it first)")
-        u, f, v = (np.array(self.log[k]) for k in ("u", "f_delivered", "v_ext"))
-        p = f * v
-        return {c: {"clipped_share": float(((u[:, i] <= 0.0) | (u[:, i] >= 1.0)).mean()),
-                    "mean_abs_force_N": float(np.abs(f[:, i]).mean()), "peak_abs_force_N": float(np.abs(f[:, i]).max()),
-                    "min_power_W": float(p[:, i].min())} for i, c in enumerate(self.corners)}
-
-
-def policy_plugin(path, params, *, sensors=None, log: bool = False) -> PolicyPlugin:
-    """The damper plugin of a policy file (``truckride drive --controller policy:FILE``).
-
-    Parameters
-    ----------
-    path : str or Path
-        JSON written by :meth:`LinearPolicy.save` (``truckride learn``).
-    params : VehicleParams
-        The truck; its axles must match the policy's.
-
-    Raises
-    ------
-    InputError
-        Missing or malformed file, another observation layout or axle set (one line).
-    """
-    pol = LinearPolicy.load(path, axles=[a.name for a in params.axles])
-    return PolicyPlugin(pol, params, sensors=sensors, log=log)

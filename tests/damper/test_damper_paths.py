@@ -1,13 +1,16 @@
-"""The small-vector float paths of the damper models equal their NumPy array paths bit for bit.
+"""The damper models' float loops (a few dampers) equal their NumPy path (many dampers) bit for bit.
 
 For a few dampers (1-d float64, <= truckride.damper.base.SMALL entries) every model steps, gives its
-envelope and inverts itself on Python floats (~3-7x cheaper at 4 corners). The array path is the
-reference: the same random motions, commands and wanted forces go through both (the array path
-inside ``array_paths()``), and forces, internal states, envelopes and commands must be *equal*, not
-close — the float code performs the same IEEE operations in the same order. (Spencer's step is the
-exception, compared to 1e-9: see the test.) Edge values (zero and
-signed-zero velocities, wanted forces exactly at the envelope ends, beyond it, NaN) are included,
-and both paths must refuse the same bad input with the same message.
+envelope and inverts itself on Python floats (~3-7x cheaper at 4 corners); the choice is made from
+the inputs alone. The NumPy path is the reference: the same random motions, commands and wanted
+forces go to 4 dampers as 1-d arrays (float loops) and as a (4, 1) column (not a small vector:
+the NumPy path on the same 4 elements — a longer array could meet NumPy's SIMD loops, which may
+round transcendental functions differently by an ulp), and forces, internal states, envelopes and
+commands must be *equal*, not close — the float code performs the same IEEE
+operations in the same order. (Spencer's step is the exception, compared to 1e-9: see the test.)
+Edge values (zero and signed-zero velocities, wanted forces exactly at the envelope ends, beyond it,
+NaN) are included, and both paths must refuse the same bad input with the same message. The ideal
+and on-off dampers are also checked against their closed forms.
 """
 
 import numpy as np
@@ -21,14 +24,13 @@ from truckride.damper import (
     OnOffDamper,
     SpencerMRDamper,
     ViscousDamper,
-    array_paths,
-    fast_paths_enabled,
     inverse_command,
 )
 from truckride.damper.base import SMALL, saturate, saturate_float, small_vector
 from truckride.errors import InputError, UnstableSimulationError
 
 N = 4
+REP = 5  # N * REP > SMALL dampers: the NumPy path (exact arithmetic only)
 FACTORIES = {
     "ideal": lambda: IdealVariableDamper(),
     "ideal-cmin0": lambda: IdealVariableDamper(0.0, 5000.0),
@@ -78,10 +80,10 @@ def test_float_path_equals_array_path(name, seed):
     fw[5] = 0.0
     fw[11] = [1e6, -1e6, 0.0, np.nan]
     fast = _run(d, x, v, cmds, fw)
-    with array_paths():
-        assert not fast_paths_enabled()
-        ref = _run(FACTORIES[name](), x, v, cmds, fw)
-    assert fast_paths_enabled()
+    if "spencer" in name:  # Spencer chooses its step by size alone: more than SMALL dampers for NumPy's
+        ref = [_first(r) for r in _run(FACTORIES[name](), *(np.tile(a, (1, REP)) for a in (x, v, cmds, fw)))]
+    else:
+        ref = [_flat(r) for r in _run(FACTORIES[name](), *(_col(a) for a in (x, v, cmds, fw)))]
     # Spencer's step is two implementations of one scheme (the per-corner Newton loop and the array
     # Newton iteration, both to 1e-14 m): they agree to rounding, measured <= 3e-11 relative, so
     # they are compared at 1e-9 of each quantity's scale; everything else must be equal.
@@ -92,6 +94,23 @@ def test_float_path_equals_array_path(name, seed):
         assert a[4].keys() == b[4].keys()
         for key in a[4]:
             _same(a[4][key], b[4][key], exact, f"{name}: state {key} at step {k}")
+
+
+def _col(a):
+    """The corners as a column (shape (..., N, 1)): not a small vector, so the NumPy path."""
+    return np.asarray(a, dtype=float)[..., None]
+
+
+def _flat(rec):
+    """A record of the column run as 1-d arrays."""
+    f, lo, hi, inv, st = rec
+    return f.ravel(), lo.ravel(), hi.ravel(), inv.ravel(), {k: s.ravel() for k, s in st.items()}
+
+
+def _first(rec):
+    """The first N dampers of a record of the run on the corners repeated REP times."""
+    f, lo, hi, inv, st = rec
+    return f[:N], lo[:N], hi[:N], inv[:N], {k: s[:N] for k, s in st.items()}
 
 
 def _same(a, b, exact, msg):
@@ -108,46 +127,58 @@ def test_inverse_at_envelope_ends_and_random_states(name):
     """At a random internal state, wanted forces exactly at F(0), F(max) and in between: same command."""
     rng = np.random.default_rng(3)
     x, v, _ = _motion(4)
-    d = FACTORIES[name]()
+    d, big = FACTORIES[name](), FACTORIES[name]()
     for k in range(20):
         d.step(x[k], v[k], 1e-3, np.full(N, 0.3 * d.command_max))
+        big.step(_col(x[k]), _col(v[k]), 1e-3, np.full((N, 1), 0.3 * d.command_max))
     ends = [d.force_at(x[20], v[20], np.full(N, u)) for u in (0.0, d.command_max)]
     for fw in (ends[0], ends[1], 0.5 * (ends[0] + ends[1]), rng.normal(0, 3000.0, N), np.zeros(N)):
         fw = np.asarray(fw, dtype=float)
         a = d.command_for_force(fw, x[20], v[20])
-        with array_paths():
-            b = d.command_for_force(fw, x[20], v[20])
-        np.testing.assert_array_equal(a, b)
+        b = big.command_for_force(_col(fw), _col(x[20]), _col(v[20]))
+        np.testing.assert_array_equal(a, b.ravel())
 
 
-def test_memoryless_scalar_step_equals_array_path():
+def test_memoryless_scalar_step_equals_array_path_and_closed_form():
     d = IdealVariableDamper()
     for v, u in [(0.13, 0.4), (-0.2, 1.0), (0.0, 0.0), (np.float64(-1e-3), np.float64(0.7))]:
         a = d.step(0.0, v, 1e-3, u)
-        with array_paths():
-            b = d.step(0.0, v, 1e-3, u)
+        b = d.step(0.0, np.asarray(v), 1e-3, np.asarray(u))  # 0-d arrays: the NumPy path
         assert type(a) is float and a == b
+        assert a == (d.c_lo + u * (d.c_hi - d.c_lo)) * v  # c(u) = c_min + u (c_max - c_min)
+
+
+def test_memoryless_closed_forms():
+    """Ideal: F = (c_min + u (c_max - c_min)) v, envelope [min, max] of c_min v, c_max v, inverse the
+    clipped solution of F = c(u) v; on-off: c_on for u >= 0.5, inverse the nearer end."""
+    rng = np.random.default_rng(8)
+    v = rng.normal(0, 0.3, N)
+    u = rng.uniform(0, 1, N)
+    ideal, onoff = IdealVariableDamper(258.0, 2838.0), OnOffDamper(258.0, 2838.0)
+    for n in (N, N * REP):
+        vv, uu = np.resize(v, n), np.resize(u, n)
+        np.testing.assert_array_equal(ideal.step(0.0, vv, 1e-3, uu), (258.0 + uu * (2838.0 - 258.0)) * vv)
+        np.testing.assert_array_equal(onoff.step(0.0, vv, 1e-3, uu), np.where(uu >= 0.5, 2838.0, 258.0) * vv)
+        lo, hi = ideal.force_envelope(vv)
+        np.testing.assert_array_equal(lo, np.minimum(258.0 * vv, 2838.0 * vv))
+        np.testing.assert_array_equal(hi, np.maximum(258.0 * vv, 2838.0 * vv))
+        f = (258.0 + uu * (2838.0 - 258.0)) * vv
+        np.testing.assert_allclose(ideal.command_for_force(f, 0.0, vv), uu, rtol=1e-12)
+        np.testing.assert_array_equal(ideal.command_for_force(1e9 * np.sign(vv), 0.0, vv), np.ones(n))
+        np.testing.assert_array_equal(onoff.command_for_force(2000.0 * vv, 0.0, vv), np.ones(n))
+        np.testing.assert_array_equal(onoff.command_for_force(300.0 * vv, 0.0, vv), np.zeros(n))
 
 
 @pytest.mark.parametrize("name", ["ideal", "onoff", "viscous", "boucwen", "spencer"])
 def test_both_paths_refuse_the_same_bad_input(name):
-    for ctx in (None, array_paths):
+    for shape in ((N,), (N, 1)):  # float loops, NumPy
         d = FACTORIES[name]()
         cm = d.command_max
-        bad = np.array([0.0, 0.5 * cm, cm + 7.0, -1.0])  # the first bad entry is reported
-        with (ctx() if ctx else _null()):
-            with pytest.raises(InputError, match=rf"damper command must be in \[0, {cm:g}\] .*, got {cm + 7:g}$"):
-                d.step(np.zeros(N), np.zeros(N), 1e-3, bad)
-            with pytest.raises(UnstableSimulationError, match="damper force is not finite"):
-                d.force_envelope(np.array([0.1, np.nan, 0.0, 0.2]), np.zeros(N))
-
-
-class _null:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *a):
-        return False
+        bad = np.reshape([0.0, 0.5 * cm, cm + 7.0, -1.0], shape)  # the first bad entry is reported
+        with pytest.raises(InputError, match=rf"damper command must be in \[0, {cm:g}\] .*, got {cm + 7:g}$"):
+            d.step(np.zeros(shape), np.zeros(shape), 1e-3, bad)
+        with pytest.raises(UnstableSimulationError, match="damper force is not finite"):
+            d.force_envelope(np.reshape([0.1, np.nan, 0.0, 0.2], shape), np.zeros(shape))
 
 
 def test_viscous_closed_form_inverse_equals_bisection():
@@ -189,8 +220,6 @@ def test_small_vector_rule():
     assert not small_vector(np.zeros(SMALL + 1)) and small_vector(np.zeros(SMALL))
     assert not small_vector(np.zeros((4, 1))) and not small_vector([0.0] * 4)
     assert not small_vector(np.zeros(4, dtype=np.float32)) and not small_vector(np.zeros(4, dtype=int))
-    with array_paths():
-        assert not small_vector(a)
 
 
 @pytest.mark.parametrize("name", ["spencer", "boucwen"])
@@ -199,13 +228,12 @@ def test_scalar_state_read_by_one_corner(name):
     one-corner ECU (1-element arrays): the float path broadcasts the state as the array path does."""
     x, v, _ = _motion(7)
     res = []
-    for ctx in (_null, array_paths):
+    for shape in ((1,), (1, 1)):  # a one-corner read: float loops, NumPy
         d = FACTORIES[name]()
-        with ctx():
-            for k in range(15):
-                d.step(float(x[k, 0]), float(v[k, 0]), 1e-3, 0.4 * d.command_max)
-            xa, va = x[15, :1].copy(), v[15, :1].copy()
-            res.append((d.command_for_force(np.array([250.0]), xa, va), *d.force_envelope(va, xa),
-                        *d.force_envelope(va)))
+        for k in range(15):
+            d.step(float(x[k, 0]), float(v[k, 0]), 1e-3, 0.4 * d.command_max)
+        xa, va = np.full(shape, x[15, 0]), np.full(shape, v[15, 0])
+        res.append([np.ravel(r) for r in (d.command_for_force(np.full(shape, 250.0), xa, va),
+                                          *d.force_envelope(va, xa), *d.force_envelope(va))])
     for a, b in zip(*res, strict=True):
         np.testing.assert_array_equal(a, b)
