@@ -83,6 +83,34 @@ def _batch(controller=None):
     return run
 
 
+def _python_ecu(damper: str):
+    """The Python ECU's compiled steps (law, projection and inverse in one call; an MR damper's
+    law and projection), as a plugin with ``compiled=False`` calls them every period."""
+    def run():
+        from truckride.params import load_params
+        from truckride.truck.semi_active import make_truck_plugin
+
+        p = load_params("realistic")
+        plugin = make_truck_plugin(p, "skyhook", damper=damper, compiled=False)[0]
+        _sim(p).run(plugin=plugin, engine="python-loop")
+    return run
+
+
+def _law_forces():
+    """Every law's vectorised ``force`` (the law classes' one compiled loop over corners)."""
+    import numpy as np
+
+    from truckride.control import controller_names, get_controller
+    from truckride.control.base import Measured
+
+    z = np.zeros(4)
+    m = Measured(0.0, z, z, z, z, z, z, z)
+    for name in controller_names():
+        law = get_controller(name)
+        law.reset(4, 1e-3)
+        law.force(m)
+
+
 def _fancher():
     import numpy as np
 
@@ -108,6 +136,8 @@ def cases() -> list[tuple[str, object]]:
             for d in MODELS if d != "ideal"]
     out += [("batch realistic passive", _batch()), ("batch realistic controller=skyhook", _batch("skyhook")),
             ("fancher_series", _fancher)]
+    out += [(f"python ECU damper={d}", _python_ecu(d)) for d in ("ideal", "boucwen")]
+    out += [("law forces", _law_forces)]
     return out
 
 

@@ -4,9 +4,10 @@ Every ``import`` and ``from … import`` of every module under ``truckride/`` co
 or inside a function (a lazy import ties two files just as much).  A package's ``__init__`` that
 only hands names on lazily (PEP 562 ``__getattr__``) is read like any other module.
 
-The layers are the README's rooms from the ground up (the data path: parameters → model →
-simulation → signals → comfort → reports, the analytic models beside it); a module may import its
-own layer's and lower layers' modules only.
+The layers are the README's room table ("What is where"), read from it: the data path from the
+ground up (parameters → model → simulation → signals → comfort → reports, the analytic models
+beside it); a module may import its own layer's and lower layers' modules only, and every module
+of the package must stand in the table.
 """
 
 from __future__ import annotations
@@ -16,18 +17,24 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2] / "truckride"
 
-#: bottom to top; a name is a top-level module or package of ``truckride``
-LAYERS = [
-    {"errors", "_jit", "_lazy", "_memory", "units", "_validate", "_io", "render", "data", "signals"},
-    {"flex_chassis", "driver", "damper", "terrain", "comfort"},
-    {"params", "seat"},
-    {"control"},
-    # the analytic models beside the MuJoCo truck: each cross-checks the other (no file circle)
-    {"modal", "truck", "range_checks", "rig"},
-    {"studies", "env", "validate"},
-    {"experiments"},
-    {"cli", "__main__", "_warm"},
-]
+README = ROOT.parent / "README.md"
+
+
+def _readme_layers() -> list[set]:
+    """The README's room table: layer number → the top-level modules and packages of its rows."""
+    layers: dict[int, set] = {}
+    for line in README.read_text(encoding="utf-8").splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 3 and cells[0].isdigit():
+            for item in cells[1].split(","):
+                name = item.strip().strip("`").removeprefix("truckride/").rstrip("/").removesuffix(".py")
+                layers.setdefault(int(cells[0]), set()).add(name)
+    return [layers[k] for k in sorted(layers)]
+
+
+#: bottom to top; a name is a top-level module or package of ``truckride`` (its ``__main__`` with the CLI)
+LAYERS = _readme_layers()
+LAYERS[-1] |= {"__main__"}
 
 
 def _module_name(path: Path) -> str:
@@ -42,6 +49,11 @@ def _imports(path: Path, name: str) -> set[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     pkg = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     out = set()
+    if path.name == "__init__.py":  # a lazy package face (truckride._lazy): its _EXPORTS table's submodules
+        for node in tree.body:
+            if (isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "_EXPORTS" for t in node.targets)
+                    and isinstance(node.value, ast.Dict)):
+                out |= {f"{name}.{k.value}" for k in node.value.keys if isinstance(k, ast.Constant)}
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             out |= {a.name for a in node.names if a.name.startswith("truckride")}
@@ -143,4 +155,7 @@ def test_the_graph_reader_sees_lazy_and_relative_imports(tmp_path):
     f.write_text("def g():\n    from truckride.b import x\n\nfrom . import sibling\n", encoding="utf-8")
     got = _imports(f, "truckride.a.m")
     assert {"truckride.b:x", "truckride.a:sibling"} <= got
+    face = pkg / "__init__.py"
+    face.write_text('_EXPORTS = {"m": ("g",)}\n', encoding="utf-8")
+    assert _imports(face, "truckride.a") == {"truckride.a.m"}
     assert _cycles({"a": {"b"}, "b": {"a"}, "c": {"a"}}) == [["a", "b"]]

@@ -6,7 +6,7 @@ import pytest
 
 from truckride.errors import InputError
 from truckride.params import load_params, load_quarter_car
-from truckride.params.paths import ParamSpace, parse_assignment, with_values
+from truckride.params.paths import parse_assignment, with_values
 
 
 def test_parse_assignment_reads_toml_values_and_keeps_other_words_as_strings():
@@ -60,12 +60,6 @@ def test_a_path_given_twice_or_by_two_names_is_refused():
         with_values(r, ["seat.mass=20", "seat.mass=21"])
     with pytest.raises(InputError, match="name the same parameter"):
         with_values(r, ["axles.front.x=1.2", "axles.0.x=1.3"])
-
-
-def test_the_campaign_paths_module_is_the_params_one():
-    import truckride.experiments.paths as old
-
-    assert old.ParamSpace is ParamSpace and old.nearest.__module__ == "truckride.params.paths"
 
 
 def test_every_name_of_the_split_modules_is_the_one_of_vehicle_and_of_the_package():

@@ -263,8 +263,8 @@ def test_wheel_in_the_air_carries_no_lateral_force():
     """Eq. (3): the lateral spring and the slip damping scale with F_z / F_z0 — zero at lift-off,
     capped at LOAD_RATIO_MAX — and a deflection beyond μ F_z0 / k_y slides the patch (the friction
     limit |F_y| ≤ μ F_z)."""
-    from truckride.truck.subsystems.tires import LOAD_RATIO_MAX
     from truckride.truck.kernels import lateral_update, slide_patches
+    from truckride.truck.subsystems.tires import LOAD_RATIO_MAX
 
     fz0 = np.array([3e4, 3e4, 5e4, 5e4])
     fz = np.array([0.0, 1.5e4, 5e4, 4e5])

@@ -168,7 +168,7 @@ def table_cmd(args) -> dict:
     if args.columns:
         bad = [k for k in args.columns if k not in cols]
         if bad:
-            from truckride.experiments.paths import nearest
+            from truckride.params.paths import nearest
 
             raise InputError(f"unknown column {bad[0]!r}; nearest: {', '.join(nearest(bad[0], cols))}")
         show = list(args.columns)

@@ -80,6 +80,7 @@ class ECU:
         kind = _MEMORYLESS.get(type(d))
         self._fused = None
         self._own = isinstance(self.controller, KernelLaw)
+        self._project = jit_all().ecu_project if self._own else None
         if kind is not None and self._own:
             lo = np.array(np.broadcast_to(np.asarray(d.c_lo, dtype=float), self._shape))
             hi = np.array(np.broadcast_to(np.asarray(d.c_hi, dtype=float), self._shape))
@@ -120,10 +121,29 @@ class ECU:
             self.f_wanted, self.f_target, self.command, self.clipped = out[0], out[1], out[2], clipped
             self.sensors.applied(out[1])
             return out[2]
+        fl = self._floats
+        if self._own and fl is not None and self._small and m.v_rel.shape == self._shape:
+            # a registered law and a damper with float kernels: envelope, then law and projection in
+            # one compiled call, then the inverse
+            vl = m.v_rel.tolist()
+            xl = m.defl.tolist()
+            env = np.array(fl[0](vl, xl))
+            law = self.controller
+            pk = law._pk
+            if pk is None or law._stale or law._composite or pk.n not in (-1, self.n):
+                pk = law._current(self.n)
+            out = np.empty((2, self.n))
+            clipped = np.empty(self.n, dtype=np.bool_)
+            self._project(pk.T, pk.W, pk.P, pk.S, m.body_acc, m.wheel_acc, m.defl, m.v_rel, m.body_vel, m.wheel_vel,
+                          m.f_last, env, out, clipped)
+            f = out[1]
+            self.command = cmd = np.array(fl[1](f.tolist(), xl, vl))
+            self.f_wanted, self.f_target, self.clipped = out[0], f, clipped
+            self.sensors.applied(f)
+            return cmd
         fw = self.controller.force(m)
         if not self._own:  # a registered law returns a new float array; others are copied
             fw = np.array(fw, dtype=float)
-        fl = self._floats
         if fl is not None and self._small and fw.shape == self._shape:
             vl = m.v_rel.tolist()
             xl = m.defl.tolist()

@@ -20,9 +20,11 @@ numba). Both evaluators call them:
 
 * the law classes (:mod:`truckride.control.laws`, :mod:`truckride.control.robust`), through
   :class:`KernelLaw`: ``force(m)`` packs the law's parameter row once and evaluates every corner in
-  one compiled loop (:func:`law_forces`);
-* the compiled ECU (:func:`truckride.control.compiled.ecu_period`), whose kernel calls
-  :func:`corner_force` per corner.
+  one compiled loop (:func:`law_forces`); the Python ECU (:class:`truckride.control.ECU`) evaluates
+  law, projection and inverse of a memoryless damper in one compiled call (:func:`ecu_forces`), the
+  law and the projection for an MR damper (:func:`ecu_project`);
+* the compiled ECU (:func:`truckride.control.compiled.ecu_period`), whose kernel calls the dispatch
+  :func:`law_force` per corner and term, and :func:`memoryless_command`.
 
 A composite law (PID-H∞, PID-double-H∞) is a weighted sum of terms, each a registered law with
 its own row and state, summed in the order ``w0 f0 + w1 f1 + w2 f2``.
@@ -68,7 +70,7 @@ from truckride.control.base import Controller, Measured
 from truckride.errors import InputError
 
 __all__ = ["LawKernel", "LAWS", "KIND", "KernelLaw", "LawPack", "pack_law", "jit_all", "law_force",
-           "corner_force", "law_forces", "memoryless_command", "ecu_forces"]
+           "corner_force", "law_forces", "semi_active_project", "memoryless_command", "ecu_forces", "ecu_project"]
 
 
 @dataclass(frozen=True)
@@ -317,6 +319,19 @@ def law_forces(T, W, P, S, a, w, d, r, v, wv, fl, out):
 
 
 # ---------------------------------------------------------------- the ECU's projection and inverse
+def semi_active_project(fw, r, lo, hi):
+    """The wanted force ``fw`` [N] projected onto ``[lo, hi] ∩ {F r >= 0}`` (the envelope end nearest
+    zero where that set is empty): :func:`~truckride.control.constraint.semi_active_clip_floats`'s
+    comparisons (NaN handling included), in its order."""
+    lo_d = lo if r < 0 else (0.0 if 0.0 > lo else lo)
+    hi_d = hi if r > 0 else (0.0 if 0.0 < hi else hi)
+    f = lo_d if (lo_d > fw or lo_d != lo_d) else fw
+    f = hi_d if (hi_d < f or hi_d != hi_d) else f
+    if lo_d > hi_d:
+        f = lo if abs(lo) < abs(hi) else hi
+    return f
+
+
 def memoryless_command(dk, cl, ch, r, fw):
     """``(f, u)``: the wanted force ``fw`` [N] projected onto the memoryless damper's envelope
     ``[min, max] of (cl r, ch r)`` ∩ ``{F r >= 0}`` at the extension rate ``r`` [m/s], and the
@@ -326,12 +341,7 @@ def memoryless_command(dk, cl, ch, r, fw):
     ``command_for_force_floats`` (NaN handling included), in their order."""
     f0, f1 = cl * r, ch * r
     lo, hi = (f1, f0) if f1 < f0 else (f0, f1)
-    lo_d = lo if r < 0 else (0.0 if 0.0 > lo else lo)
-    hi_d = hi if r > 0 else (0.0 if 0.0 < hi else hi)
-    f = lo_d if (lo_d > fw or lo_d != lo_d) else fw
-    f = hi_d if (hi_d < f or hi_d != hi_d) else f
-    if lo_d > hi_d:
-        f = lo if abs(lo) < abs(hi) else hi
+    f = semi_active_project(fw, r, lo, hi)
     if dk == 0:
         cdf = ch - cl
         u = (f / r - cl) / cdf if r != 0.0 else math.nan
@@ -372,7 +382,24 @@ def ecu_forces(T, W, P, S, a, w, d, r, v, wv, fl, dk, c_lo, c_hi, out, clipped):
     return bad
 
 
-_ORDER += ["law_force", "corner_force", "law_forces", "memoryless_command", "ecu_forces"]
+def ecu_project(T, W, P, S, a, w, d, r, v, wv, fl, env, out, clipped):
+    """Every corner's wanted force (``out[0]``) and its projection onto the damper's envelope
+    ``env`` (rows low, high) [N] (``out[1]``; ``clipped`` where they differ): the ECU's step for a
+    damper whose envelope and inverse are its own (the MR models)."""
+    nt = T.shape[1]
+    kind, p0, s0, ns = T[0], T[1], T[2], T[3]
+    for i in range(r.shape[0]):
+        fw = corner_force(kind, p0, s0, ns, W, 0, nt, i, P, S, a[i], w[i], d[i], r[i], v[i], wv[i], fl[i])
+        f = semi_active_project(fw, r[i], env[0, i], env[1, i])
+        out[0, i] = fw
+        out[1, i] = f
+        clipped[i] = f != fw
+
+
+_ORDER += ["law_force", "corner_force", "law_forces", "semi_active_project", "memoryless_command", "ecu_forces",
+           "ecu_project"]
+#: the functions called from Python (the others are inlined where they are called)
+_ENTRY = {"law_forces", "ecu_forces", "ecu_project", "law_force"}
 
 
 def jit_all() -> SimpleNamespace:
@@ -380,13 +407,22 @@ def jit_all() -> SimpleNamespace:
 
     Each module-level function is replaced by its compiled form, callees first, so the compiled
     callers (the dispatch, the evaluators, :func:`truckride.control.compiled._ecu_kernel`) call
-    compiled code. Returns them by name (``law_force``, ``corner_force``, ``law_forces``,
+    compiled code; the laws and the ECU helpers are inlined into their callers, the dispatch
+    :func:`law_force` and the three evaluators called from Python (:func:`law_forces`,
+    :func:`ecu_forces`, :func:`ecu_project`) are compiled functions of their own. Returns them by name (``law_force``, ``corner_force``, ``law_forces``,
     ``memoryless_command``, ``ecu_forces`` and each law's function).
     """
     if not _JIT:
+        try:
+            from numba import njit
+        except ImportError:  # pragma: no cover - numba is a dependency
+            njit = None
         g = globals()
         for name in _ORDER:
-            g[name] = jitted(g[name])
+            if name in _ENTRY or njit is None:
+                g[name] = jitted(g[name])
+            else:  # inlined into their compiled callers (numba IR): no call per corner and term
+                g[name] = njit(cache=True, nogil=True, inline="always")(g[name])
         _JIT.append(SimpleNamespace(**{name: g[name] for name in _ORDER}))
     return _JIT[0]
 

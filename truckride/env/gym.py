@@ -36,7 +36,7 @@ class GymnasiumEnv(gymnasium.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, task: str = "ride", task_kwargs: dict | None = None):
-        from truckride.env import check_kwargs, load
+        from truckride.env.suite import check_kwargs, load
 
         self._kw = check_kwargs("task_kwargs", task_kwargs)
         self.env = load(task, task_kwargs=self._kw)

@@ -111,17 +111,13 @@ def check_episode_size(duration: float, speed: float, control_period: float = 1e
                          "(shorten the duration)")
 
 
-_TIMESTEPS: dict = {}  # params name -> chosen physics step (choose_timestep linearises the truck: ~0.3 s)
-
-
 def _timestep(params, control_period: float) -> float:
+    """The physics step chosen for ``params`` (:func:`~truckride.truck.timestep.choose_timestep`,
+    cached by the model's structure)."""
     from truckride.truck.options import BuildOptions
     from truckride.truck.timestep import choose_timestep
 
-    key = (params.name, repr(params), control_period)
-    if key not in _TIMESTEPS:
-        _TIMESTEPS[key] = choose_timestep(params, BuildOptions(), control_period).timestep
-    return _TIMESTEPS[key]
+    return choose_timestep(params, BuildOptions(), control_period).timestep
 
 
 def build_road(params, road_class: str, speed: float, duration: float, seed: int):

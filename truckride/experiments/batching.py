@@ -100,10 +100,10 @@ def plan_jobs(todo, *, engine: str = "batch", workers: int = 1) -> list[list]:
 
 
 def structure_key(setup) -> tuple:
-    """What the batch engine needs equal (:func:`truckride.truck.engines.batch.run_batch_setups`)."""
-    m = setup.model
-    sizes = tuple(int(getattr(m, k)) for k in ("nq", "nv", "nu", "na", "nsensordata", "nbody", "njnt", "ntendon"))
-    return sizes, int(setup.nsub), float(setup.control_period), tuple(setup.corners)
+    """What the batch engine needs equal (:func:`truckride.truck.engines.fleet.check_same_structure`)."""
+    from truckride.truck.options import compiled_structure_key
+
+    return compiled_structure_key(setup.model, setup.corners, setup.nsub, setup.control_period)
 
 
 class _TruckSummary:

@@ -101,8 +101,8 @@ def _num(name, v, lo=None, integer=False):
 
 def parse_optimise(campaign) -> OptimiseSpec:
     """Validate the ``[optimise]`` table of ``campaign`` (InputError with one line naming the key)."""
-    from truckride.experiments.paths import nearest
     from truckride.experiments.spec import parse_factor
+    from truckride.params.paths import nearest
 
     t = campaign.optimise
     if t is None:
@@ -175,7 +175,7 @@ def parse_optimise(campaign) -> OptimiseSpec:
 def _check_columns(campaign, cols):
     """Every objective and constraint column is a number the model's runs give (InputError, nearest)."""
     from truckride.experiments.models import get_model, param_space
-    from truckride.experiments.paths import nearest
+    from truckride.params.paths import nearest
 
     model = get_model(campaign.model)
     params = campaign.fixed.get("params")
@@ -231,7 +231,7 @@ class _Evaluator:
         if not self.checked:
             for col in [s.column, *[c[0] for c in s.constraints]]:
                 if col not in rows[0] or not isinstance(rows[0][col], int | float):
-                    from truckride.experiments.paths import nearest
+                    from truckride.params.paths import nearest
 
                     cols = [k for k, v in rows[0].items() if isinstance(v, float)]
                     raise InputError(f"[optimise] column {col!r} is not a number the runs give; nearest: "

@@ -440,7 +440,7 @@ def write_report(out, report_dir=None, *, responses=None) -> dict:
     ok = df_all[df_all["status"] == "ok"]
     for r in responses:
         if r not in df_all.columns:
-            from truckride.experiments.paths import nearest
+            from truckride.params.paths import nearest
 
             metrics = [c for c in df_all.columns if c not in campaign.factor_names and df_all[c].dtype.kind == "f"]
             raise InputError(f"unknown response column {r!r}; nearest: {', '.join(nearest(r, metrics))}")

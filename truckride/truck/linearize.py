@@ -15,7 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from truckride.errors import InputError
 
@@ -120,6 +119,8 @@ def normal_modes(m, d, dofs=None, eps: float = 1e-6) -> NormalModes:
     M = mass_matrix(m, d)[np.ix_(dofs, dofs)]
     K = stiffness_matrix(m, d, dofs, eps)
     K = 0.5 * (K + K.T)  # symmetric up to finite-difference round-off
+    import scipy.linalg  # here: the static solve imports this module, not the eigensolver
+
     w2, phi = scipy.linalg.eigh(K, M)
     order = np.argsort(w2)
     w2, phi = w2[order], phi[:, order]

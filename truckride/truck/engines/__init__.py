@@ -7,22 +7,12 @@ numba kernel, :mod:`~truckride.truck.engines.compiled`), ``python-loop`` (any pl
 rule of ``engine="auto"``.  :mod:`~truckride.truck.engines.batch` runs a fleet of trucks of one
 structure with the same engines.  The signals' ``engine`` meta names the one that ran.
 
-Submodules load on first use (numba and libmujoco only with the compiled engine).
+Submodules load on first use (:mod:`truckride._lazy`: numba and libmujoco only with the compiled engine).
 """
 
-import importlib
+from truckride._lazy import lazy_exports
 
-__all__ = ["run_loop", "run_rollout", "run_compiled", "run_batch", "run_batch_setups", "pick", "engine"]
-
-_WHERE = {"run_loop": "loop", "run_rollout": "rollout", "run_compiled": "compiled", "run_batch": "batch",
-          "run_batch_setups": "batch", "pick": "registry", "engine": "registry"}
-
-
-def __getattr__(name):
-    if name in _WHERE:
-        return getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+_EXPORTS = {"loop": ("run_loop",), "rollout": ("run_rollout",), "compiled": ("run_compiled",),
+            "batch": ("run_batch", "run_batch_setups"), "registry": ("pick", "engine", "ENGINES")}
+__all__ = [n for names in _EXPORTS.values() for n in names]
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -65,7 +65,19 @@ EcuState = namedtuple("EcuState", "icfg fcfg sig term_kind term_p0 term_s0 term_
 Records = namedtuple("Records", "sd qc damp fdel clip fric trace every")
 
 if available():
+    import os
+
     from numba import carray, njit
+
+    import truckride.control.compiled as _cc
+    import truckride.control.kernels as _ck
+    import truckride.truck.kernels as _tk
+    from truckride._jit import refresh_cache
+
+    # the kernel inlines the truck's per-step physics and calls the ECU kernel: numba's cache of this
+    # module must follow their sources too
+    refresh_cache(__file__, [m.__file__ for m in (_tk, _ck, _cc)] + [os.path.join(os.path.dirname(__file__),
+                                                                                 "native.py")])
 
     from truckride.control.compiled import _ecu_kernel
     from truckride.truck.engines.native import f64_ptr, i32_ptr, mj_step

@@ -14,10 +14,6 @@ from truckride.errors import InputError
 
 __all__ = ["FleetIndex", "check_same_structure"]
 
-#: the model sizes that must agree for trucks to step as one fleet
-STRUCTURE_SIZES = ("nq", "nv", "nu", "na", "nsensordata", "nbody", "njnt", "ntendon")
-
-
 class FleetIndex:
     """Flat axle-major corner order of ``setups`` (all of one structure, :func:`check_same_structure`).
 
@@ -47,13 +43,15 @@ class FleetIndex:
 
 
 def check_same_structure(setups) -> None:
-    """InputError unless every set-up has the first one's model sizes, corners, step and control
-    period (the trucks of one fleet differ only in roads, speeds and parameter values)."""
-    s0 = setups[0]
-    m0 = s0.model
-    for i, s in enumerate(setups[1:], 1):
-        if any(getattr(s.model, k) != getattr(m0, k) for k in STRUCTURE_SIZES) or s.corners != s0.corners:
+    """InputError unless every set-up has the first one's
+    :func:`~truckride.truck.options.compiled_structure_key` (model sizes, corners, step, control
+    period): the trucks of one fleet differ only in roads, speeds and parameter values."""
+    from truckride.truck.options import STRUCTURE_SIZES, compiled_structure_key
+
+    keys = [compiled_structure_key(s.model, s.corners, s.nsub, s.control_period) for s in setups]
+    for i, k in enumerate(keys[1:], 1):
+        if k[:2] != keys[0][:2]:
             raise InputError(f"run {i} of the batch has another model structure (sizes {', '.join(STRUCTURE_SIZES)}); "
                              "batch runs must differ only in roads, speeds and parameter values")
-        if s.nsub != s0.nsub or abs(s.control_period - s0.control_period) > 1e-15:
+        if k != keys[0]:
             raise InputError(f"run {i} of the batch has another time step or control period")
