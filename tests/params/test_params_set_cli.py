@@ -56,6 +56,8 @@ def test_a_short_mujoco_drive_is_the_same_both_ways(partial, capsys):
     argv = ["drive", "--duration", "0.5", "--json"]
     a = _json(capsys, [*argv, "--params", partial])
     b = _json(capsys, [*argv, *SETS])
+    # the report says what was set (the file's changes are in the file), and every number is equal
+    assert a.pop("params_set") == {} and b.pop("params_set") == {"seat.suspension_k": 7500}
     assert _untimed(a) == _untimed(b)
     assert a["seat"]  # a real report, not two empty ones
 

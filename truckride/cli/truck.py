@@ -280,7 +280,7 @@ def run(args) -> dict:
     ev, seat, av, segs = judged.ev, judged.seat, judged.a_v, judged.segments
     result = {
         "road": road_class, "seed": args.seed, "speed_kmh": round(args.speed * 3.6, 3), "duration_s": args.duration,
-        "run_in_s": args.run_in, "params": sim.params.name,
+        "run_in_s": args.run_in, "params": sim.params.name, "params_set": dict(getattr(args, "set", None) or []),
         "seat": {ax: {"weighting": r.weighting, "a_w": r.a_w, "k": r.k_comfort, "vdv": r.vdv, "mtvv": r.mtvv,
                       "crest_factor": r.crest_factor} for ax, r in zip("xyz", seat.values(), strict=True)},
         "seat_total_value": av,
@@ -416,7 +416,7 @@ def _run_streamed(args) -> dict:
     tc = sim.timestep_choice
     result = {
         "road": road_class, "seed": args.seed, "speed_kmh": round(args.speed * 3.6, 3), "duration_s": args.duration,
-        "run_in_s": args.run_in, "params": sim.params.name,
+        "run_in_s": args.run_in, "params": sim.params.name, "params_set": dict(getattr(args, "set", None) or []),
         "seat": {ax: {"weighting": r.weighting, "a_w": r.a_w, "k": r.k_comfort, "vdv": r.vdv, "mtvv": r.mtvv,
                       "crest_factor": r.crest_factor} for ax, r in zip("xyz", res.seat, strict=True)},
         "seat_total_value": av,
