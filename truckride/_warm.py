@@ -9,7 +9,7 @@ the truck for a few control periods in every variant that compiles something of 
   on the realistic set (lateral tires, Fancher leaves) and the thesis set (vertical only);
 * the ``compiled`` engine passive and with a plugin for every controller law and damper model,
   the ``python-loop`` engine, the batch engine passive and with a plugin;
-* the Fancher law over a history (:func:`truckride.truck.leaf_friction.fancher_series`).
+* the Fancher law over a history (:func:`truckride.leaf_friction.fancher_series`).
 
 Numba writes its cache next to the sources (``__pycache__``) or to ``NUMBA_CACHE_DIR``; a source
 edit invalidates that file's entries, and the next call compiles them again.  A variant that
@@ -114,7 +114,7 @@ def _law_forces():
 def _fancher():
     import numpy as np
 
-    from truckride.truck.leaf_friction import fancher_series
+    from truckride.leaf_friction import fancher_series
 
     fancher_series(np.linspace(0.0, 0.01, 64), 1000.0, 0.002)
 

@@ -51,7 +51,7 @@ not the parameters.  Clearances: the pitch-plane model's parameter set (``meta["
 the quarter car's parameters have none, so it uses
 :data:`~truckride.params.vehicle.DEFAULT_BUMP_CLEARANCE` / ``DEFAULT_REBOUND_CLEARANCE``
 (or ``clearances=``).  The same checks on a quarter-car study run (analytic or MuJoCo,
-``travel`` extension-positive): :func:`quarter_car_range_warnings`.
+``travel`` extension-positive): :func:`truckride.modal.quarter_car.quarter_car_range_warnings`.
 
 Not checked in the modal models: the seat suspension (the linear seat has neither the seat's
 friction nor its end-stops, so its travel is not the seat's: on class C at 60 km/h the
@@ -358,40 +358,6 @@ def modal_range_outputs(model) -> list[str]:
     return [o for o in model.outputs if o in names]
 
 
-def quarter_car_range_warnings(signals, params="thesis", *, clearances: dict | None = None) -> list[str]:
-    """:func:`modal_range_warnings` of a quarter-car study run (analytic or MuJoCo).
-
-    Parameters
-    ----------
-    signals : truckride.signals.Signals
-        :meth:`truckride.studies.quarter_car.QuarterCarRun.signals`: ``tire_force`` [N] (dynamic,
-        compression positive) and ``travel`` [m] (suspension extension from static, positive
-        apart; or ``susp_defl``, compression positive).
-    params : QuarterCarParams or str
-        The quarter car that ran (its static wheel load ``(m_s + m_u) g``).
-    clearances : dict, optional
-        ``{"quarter car": (bump, rebound)}`` [m]; default the
-        :data:`~truckride.params.vehicle.DEFAULT_BUMP_CLEARANCE` /
-        ``DEFAULT_REBOUND_CLEARANCE`` (the quarter car's parameters have none).
-
-    Returns
-    -------
-    list of str
-        One line per finding; empty when the run stayed in range.
-    """
-    from truckride.modal.quarter_car import build_quarter_car
-    from truckride.signals import Signals
-
-    ch = {}
-    if "tire_force" in signals:
-        ch["tire_force"] = np.asarray(signals["tire_force"], float)
-    if "susp_defl" in signals:
-        ch["susp_defl"] = np.asarray(signals["susp_defl"], float)
-    elif "travel" in signals:
-        ch["susp_defl"] = -np.asarray(signals["travel"], float)  # extension + -> compression +
-    return modal_range_warnings(Signals(signals.t, ch), build_quarter_car(params), clearances=clearances)
-
-
 #: [-] the smallest Gaussian exceedance probability a spectral range warning reports: one sample
 #: in 10 000, what one sample beyond the level is of a 20 s record at 500 Hz (the time-domain
 #: check warns from one sample); far out in the tail the Gaussian assumption, not the linear
@@ -586,5 +552,5 @@ def rig_range_warnings(signals, *, stroke: float | None = None) -> list[str]:
                                    unilateral=bool(signals.meta.get("unilateral_tire", True)), stroke=stroke)
 
 
-__all__ += ["modal_range_outputs", "quarter_car_range_warnings", "gaussian_exceedance", "modal_spectral_range",
+__all__ += ["modal_range_outputs", "gaussian_exceedance", "modal_spectral_range",
             "modal_spectral_warnings", "SPECTRAL_MIN_PROBABILITY", "rig_range_warnings", "rig_warnings_from_stats"]

@@ -2,7 +2,7 @@
 (truckride.modal.spectral: narrowband_fancher_linearization, fancher_moments, maxwell_from_moments,
 with_maxwell, equivalent_friction on a parameter set with friction_model = "fancher").
 
-References: the law's steady loops (truckride.truck.leaf_friction), Caughey's narrow-band
+References: the law's steady loops (truckride.leaf_friction), Caughey's narrow-band
 averaging over a Rayleigh amplitude, Roberts & Spanos (1990) ch. 5 for the Coulomb limit
 c_eq = sqrt(2/pi) F/sigma_v.  The independent references here are simulations of the law on
 Gaussian inputs synthesised differently from the model's own sampler (white noise through
@@ -17,6 +17,7 @@ import pytest
 from scipy.signal import lfilter
 
 from truckride.comfort import rms, weight
+from truckride.leaf_friction import fancher_series
 from truckride.modal import build_pitch_plane, simulate_cosim, simulate_zoh
 from truckride.modal.response import axle_offsets, road_inputs
 from truckride.modal.spectral import (
@@ -32,7 +33,6 @@ from truckride.modal.spectral import (
 from truckride.params import load_params
 from truckride.rig.leaf import LeafSpring
 from truckride.terrain import generate_road, wheel_inputs
-from truckride.truck.leaf_friction import fancher_series
 
 P = load_params("realistic").with_leaf_friction("coulomb")  # the Coulomb reference; _fancher() the law
 V = 60 / 3.6

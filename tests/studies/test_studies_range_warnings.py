@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from truckride.cli import main
+from truckride.modal.quarter_car import quarter_car_range_warnings
 from truckride.params import load_quarter_car
-from truckride.range_checks import quarter_car_range_warnings
 from truckride.signals import Signals
 from truckride.studies.quarter_car import bump_input, simulate, study
 

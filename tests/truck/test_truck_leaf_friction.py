@@ -1,4 +1,4 @@
-"""Fancher's exponential leaf friction (truckride.truck.leaf_friction, SuspensionParams.friction_model).
+"""Fancher's exponential leaf friction (truckride.leaf_friction, SuspensionParams.friction_model).
 
 References: the law's closed forms for a steady loop under a sine (reversal force F_c tanh(X/β),
 energy per cycle 4XF_c − 2β(F_c + g_r)(1 − e^{−2X/β}), secant rate k + g_r/X falling with the
@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 
 from truckride.errors import InputError
+from truckride.leaf_friction import band, steady_loop
 from truckride.params import SuspensionParams, load_params
 from truckride.terrain import generate_road, to_heightfield
 from truckride.truck.engines.compiled import run_compiled
 from truckride.truck.engines.loop import run_loop
 from truckride.truck.kernels import fancher_update
-from truckride.truck.leaf_friction import band, steady_loop
 from truckride.truck.setup import TruckSetup
 from truckride.truck.simulate import TruckSimulation
 

@@ -235,8 +235,8 @@ def _truck_check(spec: dict, params) -> None:
         check_timestep(params, opts, 1e-3, spec["timestep"])  # the control period of every drive: 1 ms
     envelope = spec.get("tire") or params.tire_envelope
     if envelope == "cam":
+        from truckride.params.statics import static_axle_loads, tire_free_radius
         from truckride.truck.subsystems.driver import driver_model
-        from truckride.truck.subsystems.statics import static_axle_loads, tire_free_radius
 
         # the loads the build uses (driver included), so the cam is the one the run would roll on
         loads = static_axle_loads(params, driver_model(params).total_mass)

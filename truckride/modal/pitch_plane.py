@@ -503,7 +503,7 @@ def build_pitch_plane(
         "heights": bool(heights),
         "carried": bool(carried),
     }
-    from truckride.truck.subsystems.statics import axle_cams
+    from truckride.params.statics import axle_cams
 
     cams = axle_cams(p, body.total_mass if body is not None else 0.0)
     meta["tandem_cams"] = cams  # the tires' enveloping filter (None: point followers)

@@ -26,7 +26,7 @@ import numpy as np
 from truckride.modal.system import LinearModel, SystemBuilder
 from truckride.params import QuarterCarParams, load_quarter_car
 
-__all__ = ["build_quarter_car", "quarter_car_tf", "invariant_points"]
+__all__ = ["build_quarter_car", "quarter_car_tf", "invariant_points", "quarter_car_range_warnings"]
 
 
 def build_quarter_car(params="thesis", *, damping: float | None = None) -> LinearModel:
@@ -100,3 +100,37 @@ def invariant_points(params="thesis") -> dict[str, dict[str, float]]:
         "body_acc": {"frequency_hz": math.sqrt(kt / mu) / (2 * math.pi), "magnitude": kt / ms},
         "susp_defl": {"frequency_hz": math.sqrt(kt / (ms + mu)) / (2 * math.pi), "magnitude": (ms + mu) / ms},
     }
+
+
+def quarter_car_range_warnings(signals, params="thesis", *, clearances: dict | None = None) -> list[str]:
+    """:func:`truckride.range_checks.modal_range_warnings` of a quarter-car study run (analytic or MuJoCo).
+
+    Parameters
+    ----------
+    signals : truckride.signals.Signals
+        :meth:`truckride.studies.quarter_car.QuarterCarRun.signals`: ``tire_force`` [N] (dynamic,
+        compression positive) and ``travel`` [m] (suspension extension from static, positive
+        apart; or ``susp_defl``, compression positive).
+    params : QuarterCarParams or str
+        The quarter car that ran (its static wheel load ``(m_s + m_u) g``).
+    clearances : dict, optional
+        ``{"quarter car": (bump, rebound)}`` [m]; default the
+        :data:`~truckride.params.vehicle.DEFAULT_BUMP_CLEARANCE` /
+        ``DEFAULT_REBOUND_CLEARANCE`` (the quarter car's parameters have none).
+
+    Returns
+    -------
+    list of str
+        One line per finding; empty when the run stayed in range.
+    """
+    from truckride.range_checks import modal_range_warnings
+    from truckride.signals import Signals
+
+    ch = {}
+    if "tire_force" in signals:
+        ch["tire_force"] = np.asarray(signals["tire_force"], float)
+    if "susp_defl" in signals:
+        ch["susp_defl"] = np.asarray(signals["susp_defl"], float)
+    elif "travel" in signals:
+        ch["susp_defl"] = -np.asarray(signals["travel"], float)  # extension + -> compression +
+    return modal_range_warnings(Signals(signals.t, ch), build_quarter_car(params), clearances=clearances)

@@ -37,7 +37,7 @@ integrator path :func:`truckride.modal.response.simulate_ivp`, against which the
 is tested.
 
 Where the parameter set's axle has ``SuspensionParams.friction_model = "fancher"`` (Fancher's
-exponential law, :mod:`truckride.truck.leaf_friction`: ``dg/dδ = (F_f sgn δ' − g)/β``, a
+exponential law, :mod:`truckride.leaf_friction`: ``dg/dδ = (F_f sgn δ' − g)/β``, a
 first-order relaxation towards the band over the length β), :func:`equivalent_friction`
 linearises that law instead (:func:`fancher_linearization`): its friction force becomes a
 linear *Maxwell* element (rate ``k_M`` in series with a dashpot ``c_M``, one extra state per
@@ -460,7 +460,7 @@ def fancher_moments(S_delta, f, friction_force: float, beta: float, *, duration:
     """The law's moments ``E[g δ]`` [N·m] and ``E[g δ']`` [W] under a stationary Gaussian deflection.
 
     ``δ`` has the one-sided PSD ``S_delta`` [m²/Hz] on ``f`` [Hz]; ``g`` is Fancher's friction force
-    with the constant band ``friction_force`` [N] (:func:`truckride.truck.leaf_friction.fancher_series`,
+    with the constant band ``friction_force`` [N] (:func:`truckride.leaf_friction.fancher_series`,
     the exact step of the MuJoCo truck's law).  Evaluated on one seeded Gaussian sample of
     ``duration`` [s] at ``fs`` [Hz] (random-phase synthesis): the same seed gives the same numbers,
     so the fixed point of :func:`equivalent_friction` is deterministic; the sampling error of a
@@ -470,7 +470,7 @@ def fancher_moments(S_delta, f, friction_force: float, beta: float, *, duration:
 
     Returns ``{"E_g_delta", "E_g_rate", "sigma_delta", "sigma_v"}`` (the last two of the sample).
     """
-    from truckride.truck.leaf_friction import fancher_series
+    from truckride.leaf_friction import fancher_series
 
     d, v = _gaussian_sample(np.asarray(S_delta, float), np.asarray(f, float), duration, fs, seed)
     g = fancher_series(d, friction_force, positive("friction_beta", beta, "m"))
@@ -484,7 +484,7 @@ def narrowband_fancher_linearization(friction_force: float, beta: float, sigma_d
 
     A narrow-band Gaussian deflection is a sine of slowly varying Rayleigh amplitude ``X``
     (parameter ``σ_δ``) at ``ω = σ_v/σ_δ``.  Each cycle is the law's steady loop (closed forms of
-    :func:`truckride.truck.leaf_friction.steady_loop`, ``x = X/β``): in-phase coefficient
+    :func:`truckride.leaf_friction.steady_loop`, ``x = X/β``): in-phase coefficient
     ``k(X) = 2 F_f I₁(x) / (X cosh x)`` and energy per cycle ``E(X) = 4 F_f (X − β tanh x)``.
     Averaging over ``X`` with the least-squares weights ``X²`` (Caughey's narrow-band averaging):
 

@@ -54,7 +54,7 @@ class SuspensionParams:
     friction_model : {"coulomb", "fancher"}
         ``coulomb`` (default): MuJoCo's friction loss, a rigid stick inside the band; ``fancher``:
         Fancher's exponential law with a finite pre-sliding slope and a band growing with the
-        leaf load (:mod:`truckride.truck.leaf_friction`; the compiled engine and the Python loop).
+        leaf load (:mod:`truckride.leaf_friction`; the compiled engine and the Python loop).
     friction_beta : float
         Fancher's length β [m]: a reversal approaches the opposite envelope as exp(−|Δδ|/β)
         (pre-sliding slope 2 F_c/β); only with ``friction_model = "fancher"``.

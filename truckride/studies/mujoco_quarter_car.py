@@ -100,7 +100,7 @@ class MujocoQuarterCar:
         QuarterCarRun
             The channels of :func:`truckride.studies.quarter_car.simulate`, one case, recorded
             once per control period; ``meta["warnings"]`` the range warnings of the run
-            (:func:`truckride.range_checks.quarter_car_range_warnings`: negative tire force,
+            (:func:`truckride.modal.quarter_car.quarter_car_range_warnings`: negative tire force,
             travel beyond the default clearances).
         """
         import mujoco
@@ -154,7 +154,7 @@ class MujocoQuarterCar:
         info = {"model": "MuJoCo quarter car (quarter_car.xml)", "controller": ctrl.name, "timestep": h,
                 "control_rate": control_rate, **(meta or {})}
         run = QuarterCarRun(t, out, info)
-        from truckride.range_checks import quarter_car_range_warnings
+        from truckride.modal.quarter_car import quarter_car_range_warnings
 
         # the linear tire may pull, as the analytic one: the same range warnings (whole run, from rest)
         info["warnings"] = quarter_car_range_warnings(run.signals(0), p)

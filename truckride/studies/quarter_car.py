@@ -559,7 +559,7 @@ def study(controllers=("passive",), *, input: str = "bump", speed: float = 60 / 
     dict
         ``metrics`` (name -> dict), ``runs`` (name -> QuarterCarRun), ``transmissibility``
         (name -> dict, if ``sweep``), ``ranking`` (list of names by body acceleration r.m.s.),
-        ``warnings`` (name -> list of str: :func:`truckride.range_checks.quarter_car_range_warnings`
+        ``warnings`` (name -> list of str: :func:`truckride.modal.quarter_car.quarter_car_range_warnings`
         of the law's input run, the linear tire's negative force and travel beyond the default
         clearances; empty when it stayed in range), ``meta``.
     """
@@ -612,7 +612,7 @@ def study(controllers=("passive",), *, input: str = "bump", speed: float = 60 / 
         if sweep:
             mets[n]["transmissibility_peak"] = float(np.max(trans[n]["body_road"]))
     ranking = sorted(names, key=lambda k: mets[k]["body_acc_rms"])
-    from truckride.range_checks import quarter_car_range_warnings
+    from truckride.modal.quarter_car import quarter_car_range_warnings
 
     # range warnings of each law's input run (not of the sweep: its amplitudes are the sweep's choice)
     warns = {n: quarter_car_range_warnings(runs[n].signals(0), params) for n in names}

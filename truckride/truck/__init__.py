@@ -8,7 +8,7 @@ One concept per module: ``options`` (discretisation and integration defaults), `
 (the composition :func:`build_truck_spec` and :class:`TruckSpec`), ``subsystems/`` (one template
 per subsystem, each taking its typed parameters and the spec and returning a small dataclass:
 ``frame`` (ladder frame, floating base, speed servo), ``payload`` (welded lumped items),
-``statics`` (static loads for the preloads), ``axles`` (axle beam, leaves and dampers),
+``axles`` (axle beam, leaves and dampers),
 ``tires`` (hub and road-follower actuator), ``cab``, ``seat``, ``driver`` (seated Patil driver),
 ``sensors``), ``cab`` (cab/seat geometry constants, kept for imports), ``driver`` (the driver on a
 test rig), ``tires`` (road followers at run time), ``road`` (the heightfield on MuJoCo's

@@ -57,6 +57,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from truckride.params.statics import static_axle_loads, total_mass
 from truckride.params.vehicle import GRAVITY
 from truckride.truck.assets import load_base_spec
 from truckride.truck.options import BuildOptions, tire_fx_on
@@ -68,7 +69,6 @@ from truckride.truck.subsystems.frame import add_mid_frame_imu, add_speed_servo,
 from truckride.truck.subsystems.payload import build_cargo_body, build_payload
 from truckride.truck.subsystems.seat import build_seat
 from truckride.truck.subsystems.sensors import add_sensors
-from truckride.truck.subsystems.statics import static_axle_loads, total_mass
 from truckride.truck.subsystems.stops import add_leaf_stops, add_seat_stops
 from truckride.truck.subsystems.tires import (
     TIRE_FORCE_MAX,

@@ -114,7 +114,7 @@ class LoadScaledSprings:
 
 
 class FancherLeaves:
-    """The Fancher leaves' friction (:mod:`truckride.truck.leaf_friction`, eq. 1–2): motors
+    """The Fancher leaves' friction (:mod:`truckride.leaf_friction`, eq. 1–2): motors
     ``leaf_<c>_fric`` updated after every physics step.
 
     Attributes

@@ -1,7 +1,7 @@
 """The truck's per-step physics between MuJoCo steps: one definition each, for every engine.
 
 Three laws act on the model's state between ``mj_step`` calls, because MuJoCo has no element for
-them: the Fancher leaves' friction (:mod:`truckride.truck.leaf_friction`, eq. 1), and the tire
+them: the Fancher leaves' friction (:mod:`truckride.leaf_friction`, eq. 1), and the tire
 springs whose stiffness follows the vertical load — the lateral carcass springs and the driven
 axles' longitudinal slip springs (:func:`truckride.truck.subsystems.tires.add_tire_lateral`,
 :func:`~truckride.truck.subsystems.tires.add_tire_slip`, eq. 3), with their friction limit.
@@ -40,7 +40,7 @@ __all__ = ["fancher_update", "lateral_update", "slide_patches", "fancher_leaves"
 
 @register_jitable
 def fancher_update(g, d_prev, d, fc0, kw, beta, out):
-    """One step of the Fancher law (eq. 1 of :mod:`truckride.truck.leaf_friction`) for every corner:
+    """One step of the Fancher law (eq. 1 of :mod:`truckride.leaf_friction`) for every corner:
     friction parts ``g`` [N] at compressions ``d_prev`` → ``out`` at ``d`` [m] (``out`` may be ``g``).
 
     With the band F_c(δ) = max(F_c0 (1 + (k/W) δ), 0) (eq. 2) and a step Δ = δ − δ_prev,

@@ -742,8 +742,8 @@ def _cam_closed_forms(cam, x):
 def tandem_cam_closed_forms(ctx):
     """Steps, a cleat and long waves on the realistic truck's cams (module truckride.terrain.envelope)."""
     from truckride.params import load_params
+    from truckride.params.statics import axle_cams
     from truckride.terrain.envelope import tandem_cam_gain, tandem_cam_road
-    from truckride.truck.subsystems.statics import axle_cams
 
     p = load_params("realistic")
     cams = dict(zip((a.name for a in p.axles), axle_cams(p), strict=True))

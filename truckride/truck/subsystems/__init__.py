@@ -13,7 +13,7 @@ the committed ``assets/truck_mjcf/truck.xml`` and the engines' index caches depe
                                                          mid-frame IMU, forward-speed servo
     payload   LumpedMass                  → PayloadBuild  welded items (engine, tanks, payload
                                                          spread over segments, rotary armature)
-    statics   VehicleParams               → loads [N]    rigid-body static axle loads (preloads)
+    (the static axle loads for the preloads: truckride.params.statics, from VehicleParams)
     axles     AxleParams + FrameBuild     → AxleBuild    axle beam and joints; per side the leaf
                                                          (tendon or SAE 3-link) and its damper
     tires     TireParams + AxleBuild      → TireBuild    per side the hub and road follower

@@ -16,7 +16,7 @@ Signs: ``leaf_front_L = axle_front_z + (s/2)·axle_front_roll − ½(Δz_eye + �
 frame points' displacement relative to the axle's segment through the hinges between them
 (:func:`~truckride.flex_chassis.mjcf_frame.relative_vertical_coefs`), so the leaf loads the frame
 at its eye and shackle, half each.  Preload: the spring length −½W/k per side carries the axle's
-static spring load W (:func:`truckride.truck.subsystems.statics.static_axle_loads`).
+static spring load W (:func:`truckride.params.statics.static_axle_loads`).
 """
 
 from __future__ import annotations
@@ -183,7 +183,7 @@ def add_leaf(spec, ab: AxleBuild, fb, options, side: str, sign: float) -> LeafBu
     t.stiffness = [k_side, 0.0, 0.0]
     t.damping = [sus.damping_per_side, 0.0, 0.0]
     # Coulomb: MuJoCo's friction loss; Fancher: a motor on the tendon driven by the engines
-    # (truckride.truck.leaf_friction), no constraint row
+    # (truckride.leaf_friction), no constraint row
     t.frictionloss = 0.5 * sus.friction_force if sus.friction_model == "coulomb" else 0.0
     # inter-leaf Coulomb friction as MuJoCo's (implicit, regularised) friction loss; the
     # regularisation time constant at its floor 2h makes the loop sharp: identified rate,

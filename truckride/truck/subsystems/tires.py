@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from truckride.truck.subsystems.statics import tire_free_radius
+from truckride.params.statics import tire_free_radius
 
 __all__ = ["TireBuild", "add_tire", "add_tire_fx", "add_tire_lateral", "add_tire_slip", "TIRE_FORCE_MAX", "PATCH_MASS",
            "LANE_TIME", "LOAD_RATIO_MAX", "ROLLING_FRAME_MASS"]
