@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from truckride._validate import choice
 from truckride.signals import Signals
+from truckride.truck.engines import registry
 from truckride.truck.plugin import DamperPlugin, Measurements, PluginInfo
 from truckride.truck.record import channel_names, to_signals
 from truckride.truck.setup import VELOCITY_LIMIT, TruckSetup, place_road
@@ -33,7 +34,7 @@ from truckride.truck.setup import VELOCITY_LIMIT, TruckSetup, place_road
 __all__ = ["Measurements", "PluginInfo", "DamperPlugin", "TruckSimulation", "VELOCITY_LIMIT", "place_road", "ENGINES",
            "pick_engine"]
 
-ENGINES = ("auto", "rollout", "compiled", "python-loop")  #: engine names (truckride.truck.engines.registry)
+ENGINES = registry.names()  #: the engine names a run takes, "auto" first
 
 class TruckSimulation(TruckSetup):
     """The truck on a heightfield road, ready to run (parameters: :class:`TruckSetup`)."""
@@ -72,8 +73,6 @@ class TruckSimulation(TruckSetup):
         InputError
             An engine that cannot do what is asked, bad rates.
         """
-        from truckride.truck.engines import registry
-
         choice("engine", engine, ENGINES)
         auto = engine == "auto"
         eng = registry.pick(self, plugin, scheduled_road) if auto else registry.engine(engine)
@@ -84,6 +83,4 @@ class TruckSimulation(TruckSetup):
 
 def pick_engine(setup, plugin, scheduled_road: bool = True) -> str:
     """The engine ``engine="auto"`` takes (:func:`truckride.truck.engines.registry.pick`)."""
-    from truckride.truck.engines import registry
-
     return registry.pick(setup, plugin, scheduled_road).name
