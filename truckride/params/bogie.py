@@ -57,6 +57,9 @@ class BogieParams:
     beam_inertia : float
         Walking beam: the beam's own pitch inertia about its pivot [kg·m²], >= 0 (the axles add
         m1 a² + m2 b²).
+    axles : tuple of str
+        In a vehicle (``VehicleParams.bogies``): the names of the group's two axles, front first,
+        adjacent on one unit; the vehicle sets ``spread`` from their stations.
     """
 
     kind: str = "walking_beam"
@@ -70,9 +73,13 @@ class BogieParams:
     lever_ratio_front: float = 1.0
     lever_ratio_rear: float = 1.0
     beam_inertia: float = 0.0
+    axles: tuple[str, ...] = ()
 
     def __post_init__(self):
         choice("bogie kind", self.kind, BOGIE_KINDS)
+        object.__setattr__(self, "axles", tuple(self.axles))
+        if self.axles and (len(self.axles) != 2 or not all(isinstance(a, str) for a in self.axles)):
+            raise InputError(f"bogie axles must be the names of two axles, front first, got {list(self.axles)!r}")
 
         def put(name, lo, hi, unit, closed=False):
             object.__setattr__(self, name, in_range(name, getattr(self, name), lo, hi, unit, closed=closed))

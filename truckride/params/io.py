@@ -55,6 +55,9 @@ from truckride.params.vehicle import (
     TireParams,
     VehicleParams,
 )
+from truckride.params.air_spring import AirSpringParams, LevellingValveParams
+from truckride.params.bogie import BogieParams
+from truckride.params.coupling import CouplingParams, TrailerParams
 
 __all__ = [
     "BUILTIN_SETS",
@@ -91,8 +94,17 @@ _NESTED = {
     (VehicleParams, "driver"): DriverParams,
     (AxleParams, "suspension"): SuspensionParams,
     (AxleParams, "tire"): TireParams,
+    (AxleParams, "air_spring"): AirSpringParams,
+    (AxleParams, "levelling_valve"): LevellingValveParams,
+    (VehicleParams, "trailers"): TrailerParams,
+    (VehicleParams, "bogies"): BogieParams,
+    (TrailerParams, "frame"): FrameParams,
+    (TrailerParams, "coupling"): CouplingParams,
+    (TrailerParams, "lumped"): LumpedMass,
+    (TrailerParams, "body"): BodyParams,
 }
-_ARRAYS = {(VehicleParams, "axles"), (VehicleParams, "lumped")}
+_ARRAYS = {(VehicleParams, "axles"), (VehicleParams, "lumped"), (VehicleParams, "trailers"),
+           (VehicleParams, "bogies"), (TrailerParams, "lumped")}
 
 
 def _base_type(cls, name):
@@ -152,6 +164,11 @@ def build_dataclass(cls, data, path: str = "", *, nested=None, arrays=frozenset(
                                  for i, v in enumerate(value))
         elif sub is not None:
             kwargs[name] = build_dataclass(sub, value, key, nested=nested, arrays=arrays)
+        elif typing.get_args(_base_type(cls, name))[:1] == (str,):
+            # an array of names (``tuple[str, ...]``: a bogie's axles)
+            if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+                raise InputError(f"{key} must be an array of names (strings), got {value!r}")
+            kwargs[name] = tuple(value)
         elif typing.get_origin(_base_type(cls, name)) is tuple:
             # an array of numbers (``tuple[float, ...]``: the cargo body's mount stations and rates)
             if not isinstance(value, list) or not all(isinstance(v, int | float) and not isinstance(v, bool)
@@ -222,7 +239,7 @@ def resolve_set(name_or_path, builtins: dict, what: str = "parameter set") -> Pa
 
 #: arrays of tables merged element by element by ``name`` (:func:`merge_tables`), and what an element
 #: is called in messages; those in :data:`_MERGE_APPENDS` take an element of a new name after the base's
-_MERGE_BY_NAME = {"axles": "axle", "lumped": "lumped mass"}
+_MERGE_BY_NAME = {"axles": "axle", "lumped": "lumped mass", "trailers": "trailer"}
 _MERGE_APPENDS = ("lumped",)
 
 

@@ -27,8 +27,9 @@ class SuspensionParams:
 
     Attributes
     ----------
-    spring_rate : float
-        Vertical rate at the axle [N/m].
+    spring_rate : float or None
+        Vertical rate at the axle [N/m].  None only on an air-sprung axle
+        (``AxleParams.air_spring``), whose rate is the bags' (:attr:`AxleParams.air_rate`).
     damping : float
         Linear coefficient of the (passive) damper at the axle [N·s/m]; the LTI path uses it,
         the integrator path may replace it by a damper object.
@@ -60,7 +61,7 @@ class SuspensionParams:
         (pre-sliding slope 2 F_c/β); only with ``friction_model = "fancher"``.
     """
 
-    spring_rate: float
+    spring_rate: float | None
     damping: float
     friction_force: float = 0.0
     leaf_length: float = 1.4
@@ -73,7 +74,9 @@ class SuspensionParams:
     friction_beta: float = 0.002
 
     def __post_init__(self):
-        _pos(self, "spring_rate", unit="N/m")
+        # None: an air-sprung axle, whose rate its AxleParams derives from the bags
+        if self.spring_rate is not None:
+            _pos(self, "spring_rate", unit="N/m")
         if self.friction_model not in ("coulomb", "fancher"):
             raise InputError(f"friction_model must be one of coulomb, fancher, got {self.friction_model!r}")
         object.__setattr__(self, "friction_beta", in_range("friction_beta", self.friction_beta, 0.0, 0.1, "m",

@@ -33,8 +33,10 @@ from dataclasses import dataclass, field
 from truckride._validate import choice
 from truckride.errors import InputError
 from truckride.params._checks import GRAVITY, MAX_ITEM_MASS
-from truckride.params.axle import AxleParams
+from truckride.params.axle import LEAD_UNIT, AxleParams
 from truckride.params.body import BODY_KINDS, BodyParams, LumpedMass
+from truckride.params.bogie import BogieParams
+from truckride.params.coupling import CouplingParams, TrailerParams
 from truckride.params.cab import CAB_KINDS, CabParams
 from truckride.params.driver import DRIVER_MODELS, DriverParams
 from truckride.params.frame import FrameParams
@@ -60,6 +62,11 @@ __all__ = [
     "SuspensionParams",
     "TireParams",
     "AxleParams",
+    "BogieParams",
+    "CouplingParams",
+    "TrailerParams",
+    "LEAD_UNIT",
+    "MAX_AXLES_PER_UNIT",
     "CabParams",
     "CAB_KINDS",
     "SeatParams",
@@ -75,13 +82,16 @@ __all__ = [
     "vehicle_warnings",
 ]
 
+#: axles one unit may carry (a four-axle rigid; a semitrailer's tri- or quad-axle group)
+MAX_AXLES_PER_UNIT = 4
+
 #: [kg] above this gross mass a warning: beyond the heaviest road trucks of one unit (EU 44 t, EMS 60 t)
 _GROSS_MASS_TYPICAL = 60000.0
 
 
 @dataclass(frozen=True)
 class VehicleParams:
-    """A two- (or more-) axle rigid truck.
+    """A truck: the lead unit (a rigid truck or a tractor) and the trailers it tows.
 
     Attributes
     ----------
@@ -91,7 +101,9 @@ class VehicleParams:
         One line saying what truck this is.
     frame : FrameParams
     axles : tuple of AxleParams
-        Front to rear (strictly increasing ``x``), at least two.
+        Every axle of the vehicle, front to rear (strictly increasing ``x`` on the one station
+        axis), 1 to :data:`MAX_AXLES_PER_UNIT` per unit, at least two on the lead unit; each names
+        its unit (``AxleParams.unit``).
     lumped : tuple of LumpedMass
         Bodies carried rigidly by the frame (engine, payload, tanks ...).
     seat : SeatParams
@@ -101,6 +113,12 @@ class VehicleParams:
     body : BodyParams or None
         The cargo body on subframe mounts (one rigid body); ``None`` (the thesis set): the payload,
         if any, is a :class:`LumpedMass` welded to the frame.
+    trailers : tuple of TrailerParams
+        The towed units, front to rear, each hitched to the unit in front (``towed_by``); empty
+        (default): a rigid truck.
+    bogies : tuple of BogieParams
+        Load-sharing groups of two adjacent axles of one unit (``BogieParams.axles``); an axle not
+        in a bogie is sprung on its own.
     """
 
     name: str
@@ -112,13 +130,18 @@ class VehicleParams:
     cab: CabParams | None = None
     description: str = ""
     body: BodyParams | None = None
+    trailers: tuple[TrailerParams, ...] = ()
+    bogies: tuple[BogieParams, ...] = ()
 
     def __post_init__(self):
         object.__setattr__(self, "axles", tuple(self.axles))
         object.__setattr__(self, "lumped", tuple(self.lumped))
+        object.__setattr__(self, "trailers", tuple(self.trailers))
+        object.__setattr__(self, "bogies", tuple(self.bogies))
         L = self.frame.length
-        if len(self.axles) < 2:
-            raise InputError(f"a vehicle needs at least 2 axles, got {len(self.axles)}")
+        self._check_units()
+        if len(self.lead_axles) < 2:
+            raise InputError(f"the lead unit needs at least 2 axles, got {len(self.lead_axles)}")
 
         def on_frame(what, x, lo=0.0, hi=L):
             if not (lo - 1e-12 <= x <= hi + 1e-12):
@@ -137,7 +160,13 @@ class VehicleParams:
         if len(set(names)) != len(names):
             raise InputError(f"axle names must be unique, got {names}")
         for i, a in enumerate(self.axles):
-            on_frame(f"axles[{i}].x", a.x)
+            if a.unit == LEAD_UNIT:
+                on_frame(f"axles[{i}].x", a.x)
+            else:
+                lo, hi = self.unit_span(a.unit)
+                if not lo - 1e-12 <= a.x <= hi + 1e-12:
+                    raise InputError(f"axles[{i}].x ({a.name}) = {a.x:g} m is off the frame of unit {a.unit!r}; "
+                                     f"allowed: [{lo:g}, {hi:g}] m")
             if i and not a.x > self.axles[i - 1].x:
                 raise InputError(
                     f"axles[{i}].x = {a.x:g} m must be behind axles[{i - 1}].x = {self.axles[i - 1].x:g} m"
@@ -170,6 +199,114 @@ class VehicleParams:
                 raise InputError(f"body.z = {b.z:g} m puts the body's centre of mass below the frame's top face; "
                                  f"allowed: >= {top:g} m (frame.rail_height/2 above the neutral axis)")
 
+        self._check_bogies()
+
+    def _check_units(self) -> None:
+        """Unit names unique, every trailer towed by a unit in front, 1–4 axles per unit, every
+        axle on a unit that exists, every coupling on the towing unit's frame."""
+        names = [LEAD_UNIT] + [t.name for t in self.trailers]
+        if len(set(names)) != len(names):
+            raise InputError(f"unit names must be unique, got {names}")
+        for k, t in enumerate(self.trailers):
+            if t.towed_by not in names[:k + 1]:
+                raise InputError(f"trailers[{k}] ({t.name}).towed_by = {t.towed_by!r} names no unit in front of it; "
+                                 f"allowed: {', '.join(names[:k + 1])}")
+            lo, hi = self.unit_span(t.towed_by)
+            if not lo - 1e-12 <= t.coupling.x <= hi + 1e-12:
+                raise InputError(f"trailers[{k}] ({t.name}).coupling.x = {t.coupling.x:g} m is off the towing unit "
+                                 f"{t.towed_by!r}'s frame; allowed: [{lo:g}, {hi:g}] m")
+        for a in self.axles:
+            if a.unit not in names:
+                raise InputError(f"axle {a.name!r}: unit = {a.unit!r} names no unit; allowed: {', '.join(names)}"
+                                 + ("" if self.trailers else " (a trailer's axles need a [[trailers]] entry)"))
+        for u in names:
+            n = sum(a.unit == u for a in self.axles)
+            if u != LEAD_UNIT and not 1 <= n <= MAX_AXLES_PER_UNIT:
+                raise InputError(f"unit {u!r} has {n} axles; allowed: 1 to {MAX_AXLES_PER_UNIT} "
+                                 "(give its axles unit = " + repr(u) + ")")
+            if u == LEAD_UNIT and n > MAX_AXLES_PER_UNIT:
+                raise InputError(f"the lead unit has {n} axles; allowed: 2 to {MAX_AXLES_PER_UNIT}")
+
+    def _check_bogies(self) -> None:
+        """Each bogie names two adjacent axles of one unit, no axle in two bogies; its spread set
+        from their stations; an air bogie's axles air-sprung, the other kinds' steel."""
+        import dataclasses
+
+        by = {a.name: i for i, a in enumerate(self.axles)}
+        seen: set[str] = set()
+        fixed = []
+        for k, b in enumerate(self.bogies):
+            if len(b.axles) != 2:
+                raise InputError(f"bogies[{k}].axles must name the group's two axles, got {list(b.axles)!r}")
+            for n in b.axles:
+                if n not in by:
+                    raise InputError(f"bogies[{k}].axles names {n!r}, not an axle; allowed: {', '.join(by)}")
+                if n in seen:
+                    raise InputError(f"axle {n!r} is in two bogies; allowed: one bogie per axle")
+                seen.add(n)
+            i, j = by[b.axles[0]], by[b.axles[1]]
+            a1, a2 = self.axles[i], self.axles[j]
+            if j != i + 1 or a1.unit != a2.unit:
+                raise InputError(f"bogies[{k}].axles = {list(b.axles)!r} must be two adjacent axles of one unit, "
+                                 "front first")
+            air = (a1.is_air, a2.is_air)
+            if b.kind == "air" and not all(air):
+                raise InputError(f"bogies[{k}] is an air bogie but its axles {list(b.axles)!r} are not both air-sprung "
+                                 "([axles.air_spring])")
+            if b.kind != "air" and any(air):
+                raise InputError(f"bogies[{k}] is kind {b.kind!r} (steel leaves) but an axle of it is air-sprung; "
+                                 "allowed: kind = 'air' for air axles")
+            spread = a2.x - a1.x
+            if spread > 3.0:
+                raise InputError(f"bogies[{k}] axles are {spread:g} m apart; allowed: a bogie spread up to 3 m")
+            half = spread / 2
+            if not -half < b.pivot_offset < half:
+                raise InputError(f"bogies[{k}].pivot_offset = {b.pivot_offset:g} m must lie between the axles; "
+                                 f"allowed: ({-half:g}, {half:g}) m")
+            fixed.append(dataclasses.replace(b, spread=spread) if b.spread != spread else b)
+        object.__setattr__(self, "bogies", tuple(fixed))
+
+    # --- units -----------------------------------------------------------------------------
+    @property
+    def unit_names(self) -> tuple[str, ...]:
+        """The lead unit first, then the trailers front to rear."""
+        return (LEAD_UNIT,) + tuple(t.name for t in self.trailers)
+
+    def trailer(self, name: str) -> TrailerParams:
+        """The trailer ``name``."""
+        for t in self.trailers:
+            if t.name == name:
+                return t
+        raise InputError(f"no trailer {name!r}; allowed: {', '.join(t.name for t in self.trailers) or 'none'}")
+
+    def unit_span(self, unit: str) -> tuple[float, float]:
+        """Stations of the unit's frame ends [m]."""
+        if unit == LEAD_UNIT:
+            return 0.0, self.frame.length
+        t = self.trailer(unit)
+        return t.frame_start, t.frame_end
+
+    def unit_axles(self, unit: str) -> tuple[AxleParams, ...]:
+        """The unit's axles, front to rear."""
+        return tuple(a for a in self.axles if a.unit == unit)
+
+    @property
+    def lead_axles(self) -> tuple[AxleParams, ...]:
+        """The lead unit's axles."""
+        return self.unit_axles(LEAD_UNIT)
+
+    def bogie_of(self, axle_name: str) -> BogieParams | None:
+        """The bogie holding axle ``axle_name`` (None: sprung on its own)."""
+        for b in self.bogies:
+            if axle_name in b.axles:
+                return b
+        return None
+
+    @property
+    def gross_mass(self) -> float:
+        """Every unit's sprung mass and every axle's unsprung mass, driver excluded [kg]."""
+        return self.sprung_mass + sum(t.mass for t in self.trailers) + self.unsprung_mass
+
     # --- derived quantities used by both models -------------------------------------------
     @property
     def lateral(self) -> bool:
@@ -183,8 +320,9 @@ class VehicleParams:
 
     @property
     def wheelbase(self) -> float:
-        """First to last axle [m]."""
-        return self.axles[-1].x - self.axles[0].x
+        """The lead unit's first to last axle [m]."""
+        lead = self.lead_axles
+        return lead[-1].x - lead[0].x
 
     @property
     def sprung_mass(self) -> float:
@@ -286,7 +424,8 @@ def vehicle_warnings(params: VehicleParams) -> list[str]:
             out.append(f"axle {a.name}: tire radius {a.tire.radius:g} m is outside road-truck tires ({lo:g} to "
                        f"{hi:g} m); the results are not those of a road truck")
     gross = params.frame.mass + sum(m.mass for m in params.lumped) + (params.body.mass if params.body else 0.0) \
-        + sum(a.unsprung_mass for a in params.axles if hasattr(a, "unsprung_mass"))
+        + sum(a.unsprung_mass for a in params.axles if hasattr(a, "unsprung_mass")) \
+        + sum(t.mass for t in getattr(params, "trailers", ()))
     if gross > _GROSS_MASS_TYPICAL:
         out.append(f"gross mass {gross:.4g} kg is above the heaviest single road vehicles ({_GROSS_MASS_TYPICAL:g} kg)")
     for m in params.lumped:

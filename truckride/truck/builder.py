@@ -81,6 +81,18 @@ from truckride.truck.subsystems.tires import (
 __all__ = ["SIDES", "TIRE_FORCE_MAX", "TruckSpec", "build_truck_spec", "static_axle_loads", "corner_names"]
 
 
+def suspension_builder(axle):
+    """The corner builder of the axle's springs: :func:`~truckride.truck.subsystems.axles.add_leaf`
+    for a steel leaf, :func:`~truckride.truck.subsystems.air.add_air_spring` for an air-sprung axle
+    (``AxleParams.air_spring``); both ``(spec, axle build, frame build, options, side, sign) ->
+    LeafBuild``."""
+    if getattr(axle, "is_air", False):
+        from truckride.truck.subsystems.air import add_air_spring
+
+        return add_air_spring
+    return add_leaf
+
+
 #: geoms a lean build keeps (BuildOptions.visual False): the road the tires read, its verge
 ROAD_GEOMS = ("road", "road_verge")
 
@@ -205,8 +217,9 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
         ab = build_axle(spec, a, fb, opt, W, lateral=p.lateral)
         axle_builds.append(ab)
         sites += ab.sites
+        spring = suspension_builder(a)
         for side, sg in SIDES:
-            leaf = add_leaf(spec, ab, fb, opt, side, sg)
+            leaf = spring(spec, ab, fb, opt, side, sg)
             tire = add_tire(spec, ab, side, sg)
             if tire_fx_on(opt.tire_fx, p.tire_envelope):
                 add_tire_fx(spec, ab, side, sg)
