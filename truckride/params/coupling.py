@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from truckride._validate import choice, in_range
 from truckride.errors import InputError
 from truckride.params._checks import _nonneg
-from truckride.params.body import BodyParams, LumpedMass
+from truckride.params.body import LumpedMass
 from truckride.params.frame import FrameParams
 
 __all__ = ["COUPLING_KINDS", "CouplingParams", "TrailerParams", "coupling_height"]
@@ -50,6 +50,12 @@ class CouplingParams:
     pitch_friction_moment : float
         Coulomb friction moment of the plate's transverse pivot and the greased plate [N·m], >= 0
         (0: a free pivot).
+    vertical_stiffness : float
+        Vertical stiffness of the plate on its mounting (brackets, rubber bushes) [N/m], > 0: the
+        kingpin load is this spring's force, a channel of every drive (ESTIMATE default 5e7: a
+        bushed mounting deflecting ~2 mm under a 10 t kingpin load; no measured value read).
+    vertical_damping : float
+        Its damping [N·s/m], >= 0 (ESTIMATE default 5e4: ζ ≈ 0.1 against a 2 t share of the frames).
     """
 
     x: float
@@ -57,6 +63,8 @@ class CouplingParams:
     roll_stiffness: float = 2.0e6
     roll_damping: float = 2.0e4
     pitch_friction_moment: float = 0.0
+    vertical_stiffness: float = 5.0e7
+    vertical_damping: float = 5.0e4
 
     def __post_init__(self):
         choice("coupling kind", self.kind, COUPLING_KINDS)
@@ -65,6 +73,9 @@ class CouplingParams:
                            in_range("roll_stiffness", self.roll_stiffness, 0.0, 1e9, "N m/rad", closed=False))
         _nonneg(self, "roll_damping", unit="N m s/rad")
         _nonneg(self, "pitch_friction_moment", unit="N m")
+        object.__setattr__(self, "vertical_stiffness", in_range("vertical_stiffness", self.vertical_stiffness, 0.0,
+                                                                1e10, "N/m", closed=False))
+        _nonneg(self, "vertical_damping", unit="N s/m")
 
 
 @dataclass(frozen=True)
@@ -84,9 +95,8 @@ class TrailerParams:
     coupling : CouplingParams
         The hitch to the unit in front (its ``x`` on both frames).
     lumped : tuple of LumpedMass
-        Items welded to the trailer's frame (stations on the vehicle's axis).
-    body : BodyParams or None
-        The cargo body on mounts on the trailer's frame (None: no body).
+        Items welded to the trailer's frame (stations on the vehicle's axis): its payload too (a
+        semitrailer's load floor is its frame; a cargo body on mounts is the lead unit's ``[body]``).
     towed_by : str
         The unit in front: ``"lead"`` (default) or an earlier trailer's name.
     description : str
@@ -97,7 +107,6 @@ class TrailerParams:
     frame_start: float
     coupling: CouplingParams
     lumped: tuple[LumpedMass, ...] = ()
-    body: BodyParams | None = None
     towed_by: str = "lead"
     description: str = ""
 
@@ -114,12 +123,9 @@ class TrailerParams:
             if not lo - 1e-12 <= m.x <= hi + 1e-12:
                 raise InputError(f"lumped[{i}].x ({m.name}) = {m.x:g} m is off the trailer {self.name!r}'s frame; "
                                  f"allowed: [{lo:g}, {hi:g}] m")
-        if self.body is not None:
-            for what, x in [("body.x", self.body.x)] + [(f"body.mount_x[{i}]", xm)
-                                                        for i, xm in enumerate(self.body.mount_x)]:
-                if not lo - 1e-12 <= x <= hi + 1e-12:
-                    raise InputError(f"{what} = {x:g} m is off the trailer {self.name!r}'s frame; "
-                                     f"allowed: [{lo:g}, {hi:g}] m")
+            if m.length and not (lo - 1e-12 <= m.x - m.length / 2 and m.x + m.length / 2 <= hi + 1e-12):
+                raise InputError(f"lumped[{i}] ({m.name}) of length {m.length:g} m at x = {m.x:g} m overhangs the "
+                                 f"trailer {self.name!r}'s frame; allowed: inside [{lo:g}, {hi:g}] m")
 
     @property
     def frame_end(self) -> float:
@@ -128,16 +134,12 @@ class TrailerParams:
 
     @property
     def mass(self) -> float:
-        """The unit's sprung mass: frame, lumped items, body [kg]."""
-        return self.frame.mass + sum(m.mass for m in self.lumped) + (self.body.mass if self.body else 0.0)
+        """The unit's sprung mass: frame and lumped items [kg]."""
+        return self.frame.mass + sum(m.mass for m in self.lumped)
 
     def items(self) -> list[tuple[float, float]]:
-        """(mass [kg], station [m]) of everything its frame carries (frame, lumped items, body)."""
-        out = [(self.frame.mass, self.frame_start + self.frame.length / 2)]
-        out += [(m.mass, m.x) for m in self.lumped]
-        if self.body is not None:
-            out.append((self.body.mass, self.body.x))
-        return out
+        """(mass [kg], station [m]) of everything its frame carries (frame, lumped items)."""
+        return [(self.frame.mass, self.frame_start + self.frame.length / 2)] + [(m.mass, m.x) for m in self.lumped]
 
 
 def coupling_height(front_ride: float, trailer_ride: float) -> float:

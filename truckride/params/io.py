@@ -101,7 +101,6 @@ _NESTED = {
     (TrailerParams, "frame"): FrameParams,
     (TrailerParams, "coupling"): CouplingParams,
     (TrailerParams, "lumped"): LumpedMass,
-    (TrailerParams, "body"): BodyParams,
 }
 _ARRAYS = {(VehicleParams, "axles"), (VehicleParams, "lumped"), (VehicleParams, "trailers"),
            (VehicleParams, "bogies"), (TrailerParams, "lumped")}

@@ -171,7 +171,7 @@ class VehicleParams:
                 raise InputError(
                     f"axles[{i}].x = {a.x:g} m must be behind axles[{i - 1}].x = {self.axles[i - 1].x:g} m"
                 )
-        lnames = [m.name for m in self.lumped]
+        lnames = [m.name for m in self.lumped] + [m.name for t in self.trailers for m in t.lumped]
         if len(set(lnames)) != len(lnames):
             raise InputError(f"lumped mass names must be unique, got {lnames}")
         # the frame's neutral axis stands a tire radius and the frame's height above the axles over the road

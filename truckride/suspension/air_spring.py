@@ -123,6 +123,7 @@ __all__ = [
     "closed_bag_pressure",
     "closed_bag_work",
     "complex_stiffness",
+    "equalise_bags",
     "effective_area",
     "gas_mass",
     "initial_state",
@@ -381,8 +382,33 @@ def air_spring_step(mb, mr, t_out, x, dt, P):
     return mb, mr, t_out, (pb - pa) * area
 
 
+def equalise_bags(mi, xi, Pi, mj, xj, Pj):
+    """Two bags joined into one chamber (an air bogie's pipe of unbounded conductance): the gas
+    masses ``(m_i, m_j)`` [kg] at one pressure and the forces (4) ``(F_i, F_j)`` [N] of the two bags
+    at compressions ``x_i``, ``x_j`` [m] (packed parameters ``Pi``, ``Pj`` of :func:`pack`, one
+    polytropic index ``n``; the reference states may differ).
+
+    On each bag's polytrope (3) ρ_k = c_k p^(1/n), c_k = ρ_ref,k p_ref,k^(−1/n); the total mass
+    M = m_i + m_j then fixes the common pressure::
+
+        p = (M / (c_i V_i + c_j V_j))^n,   m_i = c_i p^(1/n) V_i,   m_j = M − m_i           (11)
+
+    — the limit of the exchange (9) for G → ∞, mass conserved to round-off.  Scalar floats and
+    tuple or array indexing only (``register_jitable``)."""
+    n = Pi[_N]
+    vi = Pi[_V0] - (Pi[_AV0] + 0.5 * Pi[_AV1] * xi) * xi
+    vj = Pj[_V0] - (Pj[_AV0] + 0.5 * Pj[_AV1] * xj) * xj
+    ci = Pi[_RREF] * Pi[_PREF] ** (-1.0 / n)
+    cj = Pj[_RREF] * Pj[_PREF] ** (-1.0 / n)
+    total = mi + mj
+    p = (total / (ci * vi + cj * vj)) ** n
+    mi = ci * p ** (1.0 / n) * vi
+    return mi, total - mi, (p - Pi[_PATM]) * (Pi[_A0] + Pi[_A1] * xi), (p - Pj[_PATM]) * (Pj[_A0] + Pj[_A1] * xj)
+
+
 def register_jitable_kernels():
-    """Register :func:`air_spring_step` and the :func:`iso6358_mass_flow` it calls with
+    """Register :func:`air_spring_step`, the :func:`iso6358_mass_flow` it calls and
+    :func:`equalise_bags` with
     ``numba.extending.register_jitable`` (in place: the functions stay the same Python objects,
     now also callable from numba-compiled code) and return the step.  Imports numba only here;
     without numba the plain function is returned."""
@@ -392,6 +418,7 @@ def register_jitable_kernels():
         return air_spring_step
     register_jitable(iso6358_mass_flow)
     register_jitable(air_spring_step)
+    register_jitable(equalise_bags)
     return air_spring_step
 
 

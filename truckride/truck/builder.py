@@ -53,15 +53,18 @@ equilibrium; :func:`truckride.truck.equilibrium.solve_equilibrium` then finds it
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from truckride.params.statics import static_axle_loads, total_mass
+from truckride.params.statics import static_axle_loads, static_solution, total_mass
 from truckride.params.vehicle import GRAVITY
 from truckride.truck.assets import load_base_spec
 from truckride.truck.options import BuildOptions, tire_fx_on
+from truckride.params.vehicle import LEAD_UNIT
 from truckride.truck.subsystems.axles import add_leaf, build_axle
+from truckride.truck.subsystems.bogies import BOGIE_BUILDERS, equaliser_leaf_length
 from truckride.truck.subsystems.cab import build_cab
 from truckride.truck.subsystems.common import SIDES
 from truckride.truck.subsystems.driver import add_driver, carried_masses, driver_model
@@ -70,6 +73,7 @@ from truckride.truck.subsystems.payload import build_cargo_body, build_payload
 from truckride.truck.subsystems.seat import build_seat
 from truckride.truck.subsystems.sensors import add_sensors
 from truckride.truck.subsystems.stops import add_leaf_stops, add_seat_stops
+from truckride.truck.subsystems.trailer import build_trailer
 from truckride.truck.subsystems.tires import (
     TIRE_FORCE_MAX,
     add_tire,
@@ -91,6 +95,24 @@ def suspension_builder(axle):
 
         return add_air_spring
     return add_leaf
+
+
+def bogie_member(params, axle, options):
+    """The axle and the build options as its bogie builds it: ``(axle, options)``.
+
+    A bogie's axles are located in wind-up by the beam or their torque rods, not by their leaves:
+    they are built with the plain ``tendon`` leaf (no wind-up dof, whatever
+    ``BuildOptions.leaf_model``); an equaliser's member also gets the leaf length that puts its inner
+    eye on the rocker's end (:func:`~truckride.truck.subsystems.bogies.equaliser_leaf_length`).  An
+    axle outside a bogie is returned with the options unchanged."""
+    b = params.bogie_of(axle.name) if params.bogies else None
+    if b is None:
+        return axle, options
+    member = dataclasses.replace(options, leaf_model="tendon")
+    if b.kind != "equaliser":
+        return axle, member
+    return dataclasses.replace(axle, suspension=dataclasses.replace(
+        axle.suspension, leaf_length=equaliser_leaf_length(b))), member
 
 
 #: geoms a lean build keeps (BuildOptions.visual False): the road the tires read, its verge
@@ -129,6 +151,10 @@ class TruckSpec:
         Vertical rate [N/m] and rest length of the vertical leaf tendon [m] per corner (the leaf
         force is k (δ − rest) for either leaf model: for ``sae3`` by eq. (1) of
         :mod:`truckride.truck.leaf_sae`, ψ_A − ψ_B = 2 δ / l).
+    frames : dict
+        Per unit name (``"lead"``, the trailers') its :class:`~truckride.truck.subsystems.frame.FrameBuild`.
+    bogies : list
+        The :class:`~truckride.truck.subsystems.bogies.BogieBuild` of each bogie.
     leaf_joints : dict
         ``sae3`` only: per corner the joint rate ``k_theta`` [N·m/rad], ``link`` length l [m]
         and the joint tendons' ``rest`` angles (ψ_A, ψ_B) [rad].
@@ -148,6 +174,8 @@ class TruckSpec:
     leaf_rate: dict = field(default_factory=dict)
     leaf_rest: dict = field(default_factory=dict)
     leaf_joints: dict = field(default_factory=dict)
+    frames: dict = field(default_factory=dict)
+    bogies: list = field(default_factory=list)
 
     def compile(self):
         """``spec.compile()``: a :class:`mujoco.MjModel`."""
@@ -199,27 +227,33 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
     spec.modelname = f"truckride_truck_{p.name}"
     _set_options(spec, opt)
 
-    fb = build_frame(spec, p.frame, opt, tire_radius=max(a.tire.radius for a in p.axles), x_start=x_start,
+    lead = p.lead_axles
+    fb = build_frame(spec, p.frame, opt, tire_radius=max(a.tire.radius for a in lead), x_start=x_start,
                      centres=[lm.x for lm in p.lumped], lateral=p.lateral)
     build_payload(spec, fb.chain, p.lumped)
     if p.body is not None:
         build_cargo_body(spec, fb, p.body)
-
     # the driver's mass enters the static loads that set every preload
     drv = driver_model(p) if driver else None
     driver_mass = drv.total_mass if drv is not None else 0.0
     loads = static_axle_loads(p, driver_mass)
+    kingpin = static_solution(p, driver_mass).coupling_loads if p.trailers else ()
+    frames = {LEAD_UNIT: fb}
+    for t, Fc in zip(p.trailers, kingpin, strict=True):  # each behind its towing unit, its payload on its frame
+        frames[t.name] = build_trailer(spec, p, t, frames[t.towed_by], opt, lateral=p.lateral, coupling_load=Fc)
+        build_payload(spec, frames[t.name].chain, t.lumped)
 
     sites, corners, r_free, leaves = [], [], {}, []
     leaf_rate, leaf_rest, leaf_joints = {}, {}, {}
     axle_builds = []
     for a, W in zip(p.axles, loads, strict=True):
-        ab = build_axle(spec, a, fb, opt, W, lateral=p.lateral)
+        a, a_opt = bogie_member(p, a, opt)
+        ab = build_axle(spec, a, frames[a.unit], a_opt, W, lateral=p.lateral)
         axle_builds.append(ab)
         sites += ab.sites
         spring = suspension_builder(a)
         for side, sg in SIDES:
-            leaf = spring(spec, ab, fb, opt, side, sg)
+            leaf = spring(spec, ab, frames[a.unit], a_opt, side, sg)
             tire = add_tire(spec, ab, side, sg)
             if tire_fx_on(opt.tire_fx, p.tire_envelope):
                 add_tire_fx(spec, ab, side, sg)
@@ -229,6 +263,10 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
             if leaf.joints is not None:
                 leaf_joints[leaf.corner] = leaf.joints
             r_free[tire.corner] = tire.free_radius
+    by_name = {ab.name: ab for ab in axle_builds}
+    bogies = [BOGIE_BUILDERS[b.kind](spec, b, (by_name[b.axles[0]], by_name[b.axles[1]]),
+                                     frames[by_name[b.axles[0]].params.unit],
+                                     dataclasses.replace(opt, leaf_model="tendon")) for b in p.bogies]
     sites.append(add_mid_frame_imu(spec, fb))
 
     seat_load = (p.seat.mass + p.seat.cushion_mass + driver_mass) * GRAVITY
@@ -268,4 +306,4 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
                      static_loads={a.name: float(W) for a, W in zip(p.axles, loads, strict=True)},
                      leaf_rate=leaf_rate, leaf_rest=leaf_rest, leaf_joints=leaf_joints,
                      sensor_sites=sites, driver=drv, bend_joints=list(fb.chain.bend_joints),
-                     twist_joints=list(fb.chain.twist_joints))
+                     twist_joints=list(fb.chain.twist_joints), frames=frames, bogies=bogies)

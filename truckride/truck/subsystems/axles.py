@@ -195,10 +195,10 @@ def add_leaf(spec, ab: AxleBuild, fb, options, side: str, sign: float) -> LeafBu
     # the frame at the eye and the shackle (half each), not at the axle station
     seat = {f"axle_{a.name}_z": 1.0, f"axle_{a.name}_roll": sign * s_half}
     wraps = dict(seat)
-    fr_len = fb.params.length
+    lo, hi = float(fb.edges[0]), float(fb.edges[-1])  # the unit's frame ends on the vehicle's station axis
     for st in (a.x - ll / 2, a.x + ll / 2):
-        if not 0.0 <= st <= fr_len:
-            raise InputError(f"leaf spring of axle {a.name!r} reaches x = {st:g} m, off the frame [0, {fr_len:g}] m")
+        if not lo - 1e-9 <= st <= hi + 1e-9:
+            raise InputError(f"leaf spring of axle {a.name!r} reaches x = {st:g} m, off the frame [{lo:g}, {hi:g}] m")
         for jn, cf in relative_vertical_coefs(chain, i, st, sign * s_half).items():
             wraps[jn] = wraps.get(jn, 0.0) - 0.5 * cf
     for jn, cf in wraps.items():
