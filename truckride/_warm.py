@@ -37,7 +37,7 @@ def _road(params, duration: float):
     from truckride.terrain import generate_road, to_heightfield
     from truckride.terrain.convert import hfield_length
 
-    length = hfield_length(SPEED, duration, vehicle_length=params.frame.length, margin=4.0)
+    length = hfield_length(SPEED, duration, vehicle_length=params.length, margin=4.0)
     return to_heightfield(generate_road("C", length=length, dx=0.05, seed=1), cell_y=0.25)
 
 

@@ -6,7 +6,7 @@ Episode
     suite): class uniformly from ``road_classes`` (default B, C, D), speed uniformly in
     ``speed_range`` (default 40–90 km/h, given in m/s), seed uniformly in 0 … 2³¹ − 1; any of them
     can be fixed (``road_class=``, ``speed=``, ``road_seed=``) for evaluation.  The road is built
-    as the CLI builds it (``generate_road(class, length=hfield_length(V, T, vehicle_length=frame
+    as the CLI builds it (``generate_road(class, length=hfield_length(V, T, vehicle_length=params.
     length, margin=4 m), dx=0.05 m, seed)``, ``to_heightfield(cell_y=0.25 m)``), the truck starts
     at static equilibrium and the episode ends when ``duration`` [s] of road is driven
     (``discount`` 1: a time limit, not a failure).
@@ -125,7 +125,7 @@ def build_road(params, road_class: str, speed: float, duration: float, seed: int
     from truckride.terrain import generate_road, normalize_class, to_heightfield
     from truckride.terrain.convert import hfield_length
 
-    length = hfield_length(speed, duration, vehicle_length=params.frame.length, margin=4.0)
+    length = hfield_length(speed, duration, vehicle_length=params.length, margin=4.0)
     road = generate_road(normalize_class(road_class), length=length, dx=0.05, seed=int(seed))
     return to_heightfield(road, cell_y=0.25)
 

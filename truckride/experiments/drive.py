@@ -103,7 +103,7 @@ def make_road(road, *, speed: float, duration: float, seed: int, params):
 
         return read_road(road), None
     road_class = normalize_class(road)
-    length = hfield_length(speed, duration, vehicle_length=params.frame.length, margin=ROAD_MARGIN)
+    length = hfield_length(speed, duration, vehicle_length=params.length, margin=ROAD_MARGIN)
     return generate_road(road_class, length=length, dx=ROAD_DX, seed=seed), road_class
 
 

@@ -470,7 +470,7 @@ def _heightfield(seg: Segment, params, duration: float):
     from truckride.terrain import generate_road, read_road, to_heightfield
     from truckride.terrain.convert import hfield_length
 
-    length = hfield_length(seg.speed, duration, vehicle_length=params.frame.length, margin=ROAD_MARGIN)
+    length = hfield_length(seg.speed, duration, vehicle_length=params.length, margin=ROAD_MARGIN)
     if seg.road_is_file:
         # a measured road is driven from its start; it must be long enough for the simulated time
         road = read_road(seg.road)

@@ -81,6 +81,8 @@ class SystemBuilder:
         self.force_inputs: list[tuple[str, tuple[np.ndarray, np.ndarray]]] = []
         self.outputs: list[tuple[str, str, tuple]] = []
         self.units: dict[str, str] = {}
+        #: holonomic constraints ``g·q = 0``: (name, row g over q, index of the DOF eliminated)
+        self.constraints: list[tuple[str, np.ndarray, int]] = []
 
     # -- structure ------------------------------------------------------------------------
     def add_body(self, names, mass, stiffness=None, damping=None) -> slice:
@@ -197,8 +199,39 @@ class SystemBuilder:
         self.outputs.append((name, kind, args))
         self.units[name] = unit
 
-    # -- assembly -------------------------------------------------------------------------
-    def build(self, meta: dict | None = None) -> LinearModel:
+    def constrain(self, name: str, row, eliminate: str) -> None:
+        """Hold ``g·q = 0`` (a pin between two bodies: ``row`` the difference of the two points'
+        vertical-displacement maps) by eliminating the DOF ``eliminate``.
+
+        Elimination (not a Lagrange multiplier): with the rows ``G`` of all constraints and ``e``
+        the eliminated DOFs, ``q_e = −G_e⁻¹ G_r q_r``, so ``q = T q_r`` and the model is
+        ``Tᵀ M T``, ``Tᵀ C T``, ``Tᵀ K T``, ``Tᵀ E`` over the kept DOFs ``q_r`` (the constrained
+        Lagrangian, e.g. Cole & Cebon's articulated vehicle, written in independent coordinates);
+        every point map ``p`` becomes ``p T``.  The constraint force follows from the full
+        equations, :meth:`constraint_forces`.
+        """
+        if eliminate not in self.dofs:
+            raise InputError(f"constraint {name!r} eliminates unknown DOF {eliminate!r}; available: {', '.join(self.dofs)}")
+        j = self.dofs.index(eliminate)
+        g = self.pad(np.asarray(row, float))
+        if any(j == c[2] for c in self.constraints) or g[j] == 0.0:
+            raise InputError(f"constraint {name!r} cannot eliminate {eliminate!r} (already eliminated, or not in the constraint)")
+        self.constraints.append((name, g, j))
+
+    def reduction(self) -> tuple[np.ndarray, list[int]]:
+        """``(T, keep)``: ``q = T q_r`` over the kept DOF indices ``keep`` (:meth:`constrain`)."""
+        n = self.n
+        e = [c[2] for c in self.constraints]
+        keep = [i for i in range(n) if i not in e]
+        G = np.array([self.pad(c[1]) for c in self.constraints]).reshape(len(e), n)
+        T = np.zeros((n, len(keep)))
+        T[keep, np.arange(len(keep))] = 1.0
+        if e:
+            T[e] = -np.linalg.solve(G[:, e], G[:, keep])
+        return T, keep
+
+    def _assemble(self):
+        """Full ``M, K, C, E`` over every DOF (before any constraint is applied)."""
         n = self.n
         M = np.zeros((n, n))
         K = np.zeros((n, n))
@@ -228,6 +261,40 @@ class SystemBuilder:
                 E[:, 2 * e.road + 1] += e.c * top
         for i, (_, (top, bottom)) in enumerate(self.force_inputs):
             E[:, 2 * n_road + i] = self.pad(bottom) - self.pad(top)
+        return M, K, C, E, inputs
+
+    def constraint_forces(self, q_r, load) -> dict[str, float]:
+        """Force [N] each constraint carries at the reduced state ``q_r`` under the generalised
+        ``load`` (over the kept DOFs' full model: ``load`` over every DOF), statically.
+
+        The full equations ``K q − f = Gᵀ λ`` at the eliminated DOFs give ``λ`` (``g`` of a pin
+        being ``w_trailer − w_towing`` at the coupling, ``λ`` is the force up on the trailer and
+        down on the towing unit).
+        """
+        M, K, C, E, _ = self._assemble()
+        T, keep = self.reduction()
+        e = [c[2] for c in self.constraints]
+        G = np.array([c[1] for c in self.constraints]).reshape(len(e), self.n)
+        res = K @ (T @ np.asarray(q_r, float)) - np.asarray(load, float)
+        lam = np.linalg.solve(G[:, e].T, res[e])
+        return {c[0]: float(v) for c, v in zip(self.constraints, lam, strict=True)}
+
+    # -- assembly -------------------------------------------------------------------------
+    def build(self, meta: dict | None = None) -> LinearModel:
+        M, K, C, E, inputs = self._assemble()
+        n_road = len(self.road_inputs)
+        m_in = len(inputs)
+        if self.constraints:
+            T, keep = self.reduction()
+            M, K, C, E = T.T @ M @ T, T.T @ K @ T, T.T @ C @ T, T.T @ E
+            dofs = [self.dofs[i] for i in keep]
+
+            def red(v):
+                return self.pad(v) @ T
+        else:
+            dofs = list(self.dofs)
+            red = self.pad
+        n = len(dofs)
         M = 0.5 * (M + M.T)
         Minv = np.linalg.inv(M)
         A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
@@ -238,7 +305,7 @@ class SystemBuilder:
             c_row = np.zeros(2 * n)
             d_row = np.zeros(m_in)
             if kind in ("acc", "disp", "vel"):
-                p = self.pad(args[0])
+                p = red(args[0])
                 if kind == "disp":
                     c_row[:n] = p
                 elif kind == "vel":
@@ -248,9 +315,9 @@ class SystemBuilder:
                     d_row = p @ B[n:]
             elif kind in ("deflection", "rate", "force"):
                 e = elements[args[0]]
-                top = self.pad(e.top)
+                top = red(e.top)
                 if e.road is None:
-                    d = self.pad(e.bottom) - top
+                    d = red(e.bottom) - top
                     dz, dv = d, d
                 else:
                     dz = dv = -top
@@ -267,11 +334,15 @@ class SystemBuilder:
             rows_C.append(c_row)
             rows_D.append(d_row)
             names.append(name)
-        states = [f"{d}_q" for d in self.dofs] + [f"{d}_qd" for d in self.dofs]
+        states = [f"{d}_q" for d in dofs] + [f"{d}_qd" for d in dofs]
+        elements_out = tuple(self.elements)
+        if self.constraints:  # the model's elements over its own (kept) coordinates
+            elements_out = tuple(Element(e.name, red(e.top), red(e.bottom) if e.road is None else np.zeros(0), e.k,
+                                         e.c, e.road) for e in self.elements)
         model = LinearModel(
             A=A, B=B, C=np.array(rows_C).reshape(len(names), 2 * n), D=np.array(rows_D).reshape(len(names), m_in),
             states=tuple(states), inputs=tuple(inputs), outputs=tuple(names), units=dict(self.units),
-            M=M, Cd=C, K=K, E=E, dofs=tuple(self.dofs), elements=tuple(self.elements),
+            M=M, Cd=C, K=K, E=E, dofs=tuple(dofs), elements=elements_out,
             road_inputs=tuple(self.road_inputs), meta=dict(meta or {}),
         )
         model.builder = self

@@ -186,27 +186,38 @@ class AirSpringParams:
                                self.conductance, self.polytropic_index, self.area_slope, self.volume_slope,
                                self.temperature)
 
-    def packed(self, valve: LevellingValveParams | None = None) -> tuple:
+    def packed(self, valve: LevellingValveParams | None = None, *, bags: int = 1) -> tuple:
         """The float tuple of :func:`truckride.suspension.air_spring.air_spring_step`, charged at
         the design pressure; with ``valve``, its levelling valve.
+
+        ``bags`` > 1: that many of these bags side by side at one compression (one corner of an
+        axle, ``AxleParams.bags_per_side``), each with its reservoir, pipe and valve, as one
+        chamber: areas, area slope, volumes, volume slope, pipe conductances and valve flow times
+        ``bags`` (every bag's gas state is the same, so the sum is exact) — the force is the
+        corner's, the pressures and the levelling time per bag's.
 
         Raises
         ------
         InputError
-            The valve's supply pressure is not above the design pressure (it could never level).
+            The valve's supply pressure is not above the design pressure (it could never level), or
+            ``bags`` is not a positive integer.
         """
+        if isinstance(bags, bool) or not isinstance(bags, int) or bags < 1:
+            raise InputError(f"bags = {bags!r} must be a positive integer (bags at one compression)")
+        b = float(bags)
         kw = {}
         if valve is not None:
             if valve.supply_pressure <= self.design_pressure:
                 raise InputError(f"supply_pressure = {valve.supply_pressure:g} Pa must be above the air spring's "
                                  f"design_pressure = {self.design_pressure:g} Pa (gauge)")
-            kw = dict(valve=True, dead_band=valve.dead_band, valve_flow=valve.flow_rate,
+            kw = dict(valve=True, dead_band=valve.dead_band, valve_flow=b * valve.flow_rate,
                       supply_pressure=valve.supply_pressure + law.P_ATM, valve_delay=valve.delay)
-        return law.pack(self.effective_area, self.volume, area_slope=self.area_slope,
-                        volume_slope=self.volume_slope, reservoir_volume=self.reservoir_volume,
+        return law.pack(b * self.effective_area, b * self.volume, area_slope=b * self.area_slope,
+                        volume_slope=None if self.volume_slope is None else b * self.volume_slope,
+                        reservoir_volume=b * self.reservoir_volume,
                         n=self.polytropic_index, charge_pressure=self.charge_pressure,
-                        temperature=self.temperature, flow_law=self.flow_law, conductance=self.conductance,
-                        sonic_conductance=self.sonic_conductance, critical_ratio=self.critical_ratio, **kw)
+                        temperature=self.temperature, flow_law=self.flow_law, conductance=b * self.conductance,
+                        sonic_conductance=b * self.sonic_conductance, critical_ratio=self.critical_ratio, **kw)
 
     def natural_frequency(self, mass: float, *, with_reservoir: bool = True) -> float:
         """Natural frequency [Hz] of ``mass`` [kg] on the bag at the design height (slow limit with

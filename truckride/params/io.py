@@ -80,7 +80,8 @@ __all__ = [
 ]
 
 _HERE = Path(__file__).resolve().parent
-BUILTIN_SETS = {"realistic": _HERE / "realistic.toml", "thesis": _HERE / "thesis.toml"}
+BUILTIN_SETS = {"realistic": _HERE / "realistic.toml", "thesis": _HERE / "thesis.toml",
+                "rigid-6x4": _HERE / "rigid-6x4.toml", "tractor-semitrailer": _HERE / "tractor-semitrailer.toml"}
 BUILTIN_QUARTER_CAR_SETS = {"thesis": _HERE / "quarter_car_thesis.toml"}
 
 # which dataclass a nested table / array of tables becomes

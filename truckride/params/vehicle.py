@@ -303,6 +303,15 @@ class VehicleParams:
         return None
 
     @property
+    def length(self) -> float:
+        """Overall length of the vehicle's frames on the station axis [m], front end to rear end (the
+        lead frame's length for a rigid truck)."""
+        if not self.trailers:
+            return self.frame.length
+        return max(self.frame.length, *(t.frame_end for t in self.trailers)) - min(0.0, *(t.frame_start
+                                                                                        for t in self.trailers))
+
+    @property
     def gross_mass(self) -> float:
         """Every unit's sprung mass and every axle's unsprung mass, driver excluded [kg]."""
         return self.sprung_mass + sum(t.mass for t in self.trailers) + self.unsprung_mass

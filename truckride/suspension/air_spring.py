@@ -133,6 +133,7 @@ __all__ = [
     "levelling_time",
     "natural_frequency",
     "pack",
+    "packed_pressure",
     "peak_loss_factor",
     "register_jitable_kernels",
     "step",
@@ -302,6 +303,13 @@ def gas_mass(p_abs, volume, params):
 
 def _bag_volume_packed(x, P):
     return P[_V0] - (P[_AV0] + 0.5 * P[_AV1] * x) * x
+
+
+def packed_pressure(mb, x, params):
+    """Absolute bag pressure [Pa] of gas mass ``mb`` [kg] at compression ``x`` [m], eq. (3) with
+    the packed ``params`` (:func:`pack`): p_ref (m_b / (V(x) ρ_ref))^n."""
+    P = params
+    return P[_PREF] * (mb / (_bag_volume_packed(x, P) * P[_RREF])) ** P[_N]
 
 
 def initial_state(params, gauge_pressure=None, x=0.0):

@@ -1,9 +1,10 @@
-"""The set-up's stateful parts between MuJoCo steps: load-scaled tire springs and Fancher leaves.
+"""The set-up's stateful parts between MuJoCo steps: load-scaled tire springs, Fancher leaves, air springs.
 
 Each component finds its rows in the compiled model once, is set to the static state by
 :meth:`begin` after every equilibrium solve, and applies its law of :mod:`truckride.truck.kernels`
 to one truck's arrays by :meth:`step` (the Python engines; the compiled kernel takes the arrays of
-:meth:`LoadScaledSprings.pack` and :attr:`FancherLeaves.constants` and inlines the same law).
+:meth:`LoadScaledSprings.pack`, :attr:`FancherLeaves.constants` and :class:`AirSprings`' and
+inlines the same law).
 """
 
 from __future__ import annotations
@@ -12,7 +13,21 @@ import numpy as np
 
 from truckride.errors import InputError
 
-__all__ = ["LoadScaledSprings", "FancherLeaves"]
+__all__ = ["LoadScaledSprings", "FancherLeaves", "AirSprings", "tendon_coefficients"]
+
+
+def tendon_coefficients(m, tendon_ids) -> np.ndarray:
+    """The fixed tendons' joint coefficients, shape (n, nv) [m/unit]: a tendon's length changes by
+    Σ_j c_j dq_j (``mj_step`` leaves ``ten_length`` at the step's starting state; the state after
+    it is ten_length + h Σ c_j q̇_j)."""
+    import mujoco
+
+    lcoef = np.zeros((len(tendon_ids), m.nv))
+    for k, t in enumerate(tendon_ids):
+        for w in range(int(m.tendon_adr[t]), int(m.tendon_adr[t] + m.tendon_num[t])):
+            if m.wrap_type[w] == mujoco.mjtWrap.mjWRAP_JOINT:
+                lcoef[k, int(m.jnt_dofadr[m.wrap_objid[w]])] += float(m.wrap_prm[w])
+    return np.ascontiguousarray(lcoef)
 
 
 class LoadScaledSprings:
@@ -117,13 +132,18 @@ class FancherLeaves:
     """The Fancher leaves' friction (:mod:`truckride.leaf_friction`, eq. 1–2): motors
     ``leaf_<c>_fric`` updated after every physics step.
 
+    Rows: the steel-leaf corners (every corner of a truck without air springs; an air-sprung
+    axle's corners have no leaf friction and no row).
+
     Attributes
     ----------
+    rows : ndarray of intp
+        The rows' corners (indices into the set-up's corners).
     constants : tuple of ndarray
-        Per corner F_c0 [N], k/W [1/m], β [m] (eq. 2).
+        Per row F_c0 [N], k/W [1/m], β [m] (eq. 2).
     leaf_ids, fric_act : ndarray of intp
-        Leaf tendons and their friction motors.
-    lcoef : ndarray, shape (n_corners, nv)
+        Leaf tendons and their friction motors, per row.
+    lcoef : ndarray, shape (n_rows, nv)
         The leaf tendons' joint coefficients: the leaves' length in the state after a step is
         ten_length + h Σ c_j q̇_j (``mj_step`` leaves ten_length at the step's starting state).
     h : float
@@ -136,8 +156,17 @@ class FancherLeaves:
     def __init__(self, m, params, corners, leaf_ids, fric_act, leaf_rate, leaf_rest):
         import mujoco
 
-        if fric_act.size != len(corners):
-            raise InputError("Fancher leaf friction on some axles only; give every axle the same friction_model")
+        # the Fancher corners: every steel leaf's (air-sprung corners have no leaf friction)
+        air = {a.name for a in params.axles if getattr(a, "is_air", False)}
+        has = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"leaf_{c}_fric") >= 0 for c in corners]
+        if fric_act.size != sum(has) or any(not h and c.rsplit("_", 1)[0] not in air
+                                            for c, h in zip(corners, has, strict=True)):
+            raise InputError("Fancher leaf friction on some axles only; give every steel-leaf axle the same "
+                             "friction_model")
+        #: the corners (indices into ``corners``) of the rows: all of them on a truck of steel leaves
+        self.rows = np.array([i for i, h in enumerate(has) if h], dtype=np.intp)
+        corners = [corners[i] for i in self.rows]
+        leaf_ids = np.ascontiguousarray(np.asarray(leaf_ids)[self.rows], dtype=np.intp)
         sus = {a.name: a.suspension for a in params.axles}
         s_of = [sus[c.rsplit("_", 1)[0]] for c in corners]
         W = {c: leaf_rate[c] * -2.0 * leaf_rest[c] for c in corners}
@@ -145,12 +174,7 @@ class FancherLeaves:
                           np.array([leaf_rate[c] / max(W[c] / 2.0, 1e-9) for c in corners]),
                           np.array([s.friction_beta for s in s_of]))
         self.leaf_ids, self.fric_act = leaf_ids, fric_act
-        lcoef = np.zeros((len(corners), m.nv))
-        for k, t in enumerate(leaf_ids):
-            for w in range(int(m.tendon_adr[t]), int(m.tendon_adr[t] + m.tendon_num[t])):
-                if m.wrap_type[w] == mujoco.mjtWrap.mjWRAP_JOINT:
-                    lcoef[k, int(m.jnt_dofadr[m.wrap_objid[w]])] += float(m.wrap_prm[w])
-        self.lcoef, self.h = np.ascontiguousarray(lcoef), float(m.opt.timestep)
+        self.lcoef, self.h = tendon_coefficients(m, leaf_ids), float(m.opt.timestep)
         self.state = None
         self._hook = None
 
@@ -170,3 +194,128 @@ class FancherLeaves:
         fc0, kw, beta = self.constants
         self._hook(ten_length, qvel, self.lcoef, self.h, self.leaf_ids, L0, g, dp, dn, fc0, kw, beta, ctrl,
                    self.fric_act)
+
+
+class AirSprings:
+    """The air-sprung corners' gas (:mod:`truckride.suspension.air_spring`): bag motors ``air_<c>``
+    updated after every physics step by :func:`truckride.truck.kernels.air_springs`.
+
+    One row per air-sprung corner (corner order): the ``bags_per_side`` bags of that side as one
+    chamber (:meth:`truckride.params.AirSpringParams.packed` with ``bags``; each bag with its own
+    reservoir, pipe and levelling valve, the valve's flow per bag).  The compression x of the law is
+    measured from the equilibrium of :meth:`begin`: the ride (design) height is the static height
+    the levelling valve holds.  An air bogie (``VehicleParams.bogies`` of kind ``air``) joins its
+    two axles' corners on each side into one chamber (:data:`pairs`; a connecting pipe of unbounded
+    conductance: one pressure after every step, eq. (11) of the law), each corner keeping its own
+    reservoir and valve.
+
+    Attributes
+    ----------
+    rows : ndarray of intp
+        The rows' corners (indices into the set-up's corners).
+    ten_ids, act : ndarray of intp
+        Their tendons ``leaf_<c>`` and bag motors ``air_<c>``.
+    k, rest : ndarray
+        The tendons' linear rates [N/m] and rest lengths [m] (the model's).
+    P : ndarray, shape (n, N_PACKED)
+        The packed law per row, referenced to the design pressure.
+    pairs : ndarray of intp, shape (n_pairs, 2)
+        Rows whose bags share one pressure.
+    lcoef : ndarray, shape (n, nv)
+        The tendons' joint coefficients.
+    h : float
+        Physics step [s].
+    state : tuple of ndarray
+        ``(L0, F0, gas, x, force)`` set by :meth:`begin`: tendon lengths [m] and spring forces [N]
+        at equilibrium, the gas (m_b, m_r, t_out) per row, and the last step's compressions [m]
+        and motor controls [N].
+    """
+
+    def __init__(self, m, params, corners):
+        import mujoco
+
+        by = {a.name: a for a in params.axles}
+        rows = [i for i, c in enumerate(corners) if getattr(by[c.rsplit("_", 1)[0]], "is_air", False)]
+        self.rows = np.array(rows, dtype=np.intp)
+        names = [corners[i] for i in rows]
+        self.ten_ids = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, f"leaf_{c}") for c in names],
+                                dtype=np.intp)
+        self.act = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"air_{c}") for c in names],
+                            dtype=np.intp)
+        if np.any(self.act < 0) or np.any(self.ten_ids < 0):
+            raise InputError("an air-sprung corner has no bag motor air_<corner>; build the truck with "
+                             "truckride.truck.builder (subsystems.air.add_air_spring)")
+        self.k = m.tendon_stiffness[self.ten_ids].copy()
+        self.rest = m.tendon_lengthspring[self.ten_ids, 0].copy()
+        P = []
+        for c in names:
+            a = by[c.rsplit("_", 1)[0]]
+            P.append(a.air_spring.packed(a.levelling_valve, bags=a.bags_per_side))
+        self.P = np.ascontiguousarray(np.array(P, dtype=float).reshape(len(names), -1))
+        row_of = {c: r for r, c in enumerate(names)}
+        pairs = []
+        for b in getattr(params, "bogies", ()):
+            if b.kind != "air":
+                continue
+            a1, a2 = b.axles
+            if by[a1].air_spring.polytropic_index != by[a2].air_spring.polytropic_index:
+                raise InputError(f"air bogie {a1}/{a2}: polytropic_index {by[a1].air_spring.polytropic_index:g} and "
+                                 f"{by[a2].air_spring.polytropic_index:g} differ; allowed: one index for bags sharing "
+                                 "one chamber")
+            for c in corners:
+                ax, side = c.rsplit("_", 1)
+                if ax == a1:
+                    pairs.append((row_of[c], row_of[f"{a2}_{side}"]))
+        self.pairs = np.array(pairs, dtype=np.intp).reshape(-1, 2)
+        self.lcoef, self.h = tendon_coefficients(m, self.ten_ids), float(m.opt.timestep)
+        self.state = None
+        self._hook = None
+
+    @property
+    def size(self) -> int:
+        """Number of air-sprung corners."""
+        return int(self.rows.size)
+
+    def begin(self, ten_length) -> None:
+        """The static state: the equilibrium's tendon lengths ℓ0 and spring forces F0 = k (ℓ0 − rest)
+        [N]; every row's bag and reservoir at one pressure with the bag force (4) equal to F0 at
+        x = 0: p = p_atm + F0 / A0 (an air bogie's pair: one pressure (F0_i + F0_j)/(A0_i + A0_j)
+        above p_atm, so each carries its area's share — the statics' share, within the linear
+        equilibrium's millimetres); the valves' timers 0.
+
+        Raises
+        ------
+        InputError
+            A corner's spring carries no load at equilibrium (no pressure can hold it).
+        """
+        from truckride.suspension.air_spring import initial_state
+
+        L0 = ten_length[self.ten_ids].copy()
+        F0 = self.k * (L0 - self.rest)
+        gauge = F0 / self.P[:, 0]  # the force per unit gauge pressure at the ride height: A0
+        for i, j in self.pairs:
+            gauge[i] = gauge[j] = (F0[i] + F0[j]) / (self.P[i, 0] + self.P[j, 0])
+        if not np.all(gauge > 0.0):
+            raise InputError(f"an air spring carries {F0.min():.6g} N at equilibrium; allowed: a positive load")
+        gas = np.array([initial_state(self.P[r], gauge_pressure=float(gauge[r])) for r in range(self.size)],
+                       dtype=float).reshape(self.size, 3)
+        self.state = (L0, F0, np.ascontiguousarray(gas), np.zeros(self.size), np.zeros(self.size))
+
+    def step(self, ten_length, ctrl, qvel) -> None:
+        """After one physics step, on one truck's arrays: :func:`truckride.truck.kernels.air_springs`
+        (numba-compiled on first use) from :meth:`begin`'s state into the bag motors' ``ctrl``."""
+        if self._hook is None:
+            from truckride.truck.kernels import air_springs, compiled
+
+            self._hook = compiled(air_springs)
+        L0, F0, gas, x, force = self.state
+        self._hook(ten_length, qvel, self.lcoef, self.h, self.ten_ids, L0, self.k, F0, gas, self.P, self.pairs, ctrl,
+                   self.act, x, force)
+
+    def pressures(self) -> np.ndarray:
+        """Gauge pressure of each row's bag now [Pa] (from :attr:`state`: the last step's gas and
+        compression)."""
+        from truckride.suspension.air_spring import packed_pressure
+
+        L0, F0, gas, x, force = self.state
+        return np.array([packed_pressure(gas[r, 0], x[r], self.P[r]) - self.P[r, 9] for r in range(self.size)])

@@ -42,7 +42,7 @@ def front_axle_stations(params, speed: float, duration: float) -> tuple[float, f
     from truckride.terrain.convert import hfield_length
     from truckride.truck.setup import place_road
 
-    length = hfield_length(speed, duration, vehicle_length=params.frame.length, margin=ROAD_MARGIN)
+    length = hfield_length(speed, duration, vehicle_length=params.length, margin=ROAD_MARGIN)
     first = place_road(params, speed, duration, 0.0, length) - params.axles[0].x
     return first, first + speed * duration
 
@@ -87,7 +87,7 @@ def drive_simulation(params="realistic", *, road: str = "C", speed_kmh: float = 
     speed = float(speed_kmh) / 3.6
     opts = BuildOptions(**({} if segments is None else {"n_segments": segments}), tire_fx=None if tire_fx is None else bool(tire_fx),
                         **({} if timestep is None else {"timestep": timestep}))
-    length = hfield_length(speed, duration, vehicle_length=p.frame.length, margin=ROAD_MARGIN)
+    length = hfield_length(speed, duration, vehicle_length=p.length, margin=ROAD_MARGIN)
     profile = generate_road(normalize_class(road), length=length, dx=ROAD_DX, seed=seed)
     if events:
         from truckride.terrain import apply_events, check_reachable, parse_event

@@ -1,22 +1,24 @@
 """The truck's per-step physics between MuJoCo steps: one definition each, for every engine.
 
-Three laws act on the model's state between ``mj_step`` calls, because MuJoCo has no element for
-them: the Fancher leaves' friction (:mod:`truckride.leaf_friction`, eq. 1), and the tire
+Four laws act on the model's state between ``mj_step`` calls, because MuJoCo has no element for
+them: the Fancher leaves' friction (:mod:`truckride.leaf_friction`, eq. 1), the air springs' gas
+(:mod:`truckride.suspension.air_spring`: :func:`air_springs`), and the tire
 springs whose stiffness follows the vertical load — the lateral carcass springs and the driven
 axles' longitudinal slip springs (:func:`truckride.truck.subsystems.tires.add_tire_lateral`,
 :func:`~truckride.truck.subsystems.tires.add_tire_slip`, eq. 3), with their friction limit.
 
 Each is written here once, as plain loops on arrays (:func:`fancher_update`, :func:`lateral_update`,
 :func:`slide_patches`) and as the one-call hook an engine applies to one truck
-(:func:`fancher_leaves` after every physics step, :func:`load_scaled_springs` after every control
+(:func:`fancher_leaves` and :func:`air_springs` after every physics step, :func:`load_scaled_springs` after every control
 period).  ``numba.extending.register_jitable`` makes the same functions callable from the compiled
 engine's kernel (:mod:`truckride.truck.engines.compiled`, which inlines them) and, through
 :func:`compiled`, from Python (:class:`truckride.truck.setup.TruckSetup`'s components, the Python
 loop and the batch loop): the arithmetic exists once, so every engine computes the same numbers.
 Without numba the plain functions run as they are.
 
-This module imports nothing above :mod:`truckride.truck.subsystems`: the set-up and every engine
-import it, it imports none of them.
+This module imports nothing above :mod:`truckride.truck.subsystems` (and the gas law of
+:mod:`truckride.suspension.air_spring`): the set-up and every engine import it, it imports none of
+them.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from __future__ import annotations
 import functools
 import math
 
+from truckride.suspension import air_spring as _air
 from truckride.truck.subsystems.tires import LOAD_RATIO_MAX
 
 try:
@@ -35,7 +38,18 @@ except ImportError:  # pragma: no cover - numba is a dependency
 
 
 __all__ = ["fancher_update", "lateral_update", "slide_patches", "fancher_leaves", "load_scaled_springs",
-           "compiled"]
+           "air_springs", "compiled"]
+
+# the gas law of truckride.suspension.air_spring, callable from numba code (registered in place)
+_air.register_jitable_kernels()
+air_spring_step, equalise_bags = _air.air_spring_step, _air.equalise_bags
+
+try:  # numba's cache of this module's `compiled` functions must follow the gas law's source too
+    from truckride._jit import refresh_cache
+
+    refresh_cache(__file__, [_air.__file__])
+except ImportError:  # pragma: no cover
+    pass
 
 
 @register_jitable
@@ -183,6 +197,75 @@ def fancher_leaves(ten_length, qvel, lcoef, h, leaf_ids, L0, g, dp, dn, fc0, kw,
     for i in range(leaf_ids.shape[0]):
         dp[i] = dn[i]
         ctrl[fric_act[i]] = -g[i]
+
+
+@register_jitable
+def air_springs(ten_length, qvel, lcoef, h, ten_ids, L0, k, F0, gas, P, pairs, ctrl, air_act, x, force):
+    """One truck's air springs after a physics step: each corner's gas law, the air bogies' shared
+    pressure, the bag motors' controls.
+
+    Per corner i (a row: the ``bags_per_side`` bags of one side of an air axle as one chamber,
+    :meth:`truckride.params.AirSpringParams.packed`) the compression from the equilibrium in the
+    state after the step (as :func:`fancher_leaves`: ``ten_length`` + h Σ_j c_j q̇_j),
+    x_i = ℓ_i − ℓ_i0, steps :func:`truckride.suspension.air_spring.air_spring_step` over h (volume,
+    pipe to the reservoir, levelling valve); each air bogie pair (i, j) then shares one pressure
+    (:func:`~truckride.suspension.air_spring.equalise_bags`, eq. 11); the bag motor's control is the
+    nonlinear remainder::
+
+        u_i = F0_i + k_i x_i − F_air,i                                                       (1)
+
+    so that the tendon's linear spring −k_i (ℓ_i − rest_i) = −F0_i − k_i x_i plus u_i is −F_air,i
+    along the tendon: the bag pushes axle and frame apart with its gas force.  u_i is 0 at the
+    equilibrium (the charge of :meth:`truckride.truck.components.AirSprings.begin`).  Gas
+    exchange, valve and equalisation are unconditionally stable; the explicit part is u's
+    stiffness, at most the bag-alone rate less k (far inside the step's limit: a few ×1e5 N/m on
+    the axle's mass).
+
+    Parameters
+    ----------
+    ten_length, qvel : array of float
+        The truck's ``ten_length`` [m] and ``qvel``.
+    lcoef : array, shape (n, nv)
+        The corners' tendon joint coefficients [m/unit].
+    h : float
+        Physics step [s].
+    ten_ids, air_act : int arrays, shape (n,)
+        The corners' tendons ``leaf_<c>`` and bag motors ``air_<c>``.
+    L0, k, F0 : array of float, shape (n,)
+        Tendon lengths at equilibrium [m], the tendons' linear rates [N/m], their spring forces at
+        equilibrium k (ℓ0 − rest) [N].
+    gas : array, shape (n, 3)
+        Per corner (m_b [kg], m_r [kg], t_out [s]): the state, updated in place.
+    P : array, shape (n, N_PACKED)
+        Per corner the packed law (:func:`truckride.suspension.air_spring.pack`).
+    pairs : int array, shape (n_pairs, 2)
+        Rows whose bags share one pressure (an air bogie's two corners on one side).
+    ctrl : array of float
+        The truck's ``ctrl``: receives u at ``air_act``.
+    x, force : array of float, shape (n,)
+        Receive the compressions [m] and the motors' controls u [N] (the force along the tendon).
+    """
+    for i in range(ten_ids.shape[0]):
+        dl = 0.0
+        for j in range(qvel.shape[0]):
+            dl += lcoef[i, j] * qvel[j]
+        x[i] = ten_length[ten_ids[i]] + h * dl - L0[i]
+        mb, mr, t_out, f = air_spring_step(gas[i, 0], gas[i, 1], gas[i, 2], x[i], h, P[i])
+        gas[i, 0] = mb
+        gas[i, 1] = mr
+        gas[i, 2] = t_out
+        force[i] = f
+    for p in range(pairs.shape[0]):
+        a, b = pairs[p, 0], pairs[p, 1]
+        ma, mb, fa, fb = equalise_bags(gas[a, 0], x[a], P[a], gas[b, 0], x[b], P[b])
+        gas[a, 0] = ma
+        gas[b, 0] = mb
+        force[a] = fa
+        force[b] = fb
+    for i in range(ten_ids.shape[0]):
+        u = F0[i] + k[i] * x[i] - force[i]
+        force[i] = u
+        ctrl[air_act[i]] = u
 
 
 @functools.cache

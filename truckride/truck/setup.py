@@ -20,7 +20,7 @@ import numpy as np
 from truckride._validate import choice, in_range, positive
 from truckride.errors import InputError, UnstableSimulationError
 from truckride.truck.addresses import TruckAddresses
-from truckride.truck.components import FancherLeaves, LoadScaledSprings
+from truckride.truck.components import AirSprings, FancherLeaves, LoadScaledSprings
 
 __all__ = ["TruckSetup", "TireSchedule", "VELOCITY_LIMIT", "TIRE_MODELS", "place_road"]
 
@@ -208,6 +208,9 @@ class TruckSetup:
         self.springs = LoadScaledSprings(m, self.corners, self.tires.act, a.patch_dof, a.patch_qadr, friction)
         self.leaves = (FancherLeaves(m, self.params, self.corners, a.leaf_ids, a.fric_act, self.truck_spec.leaf_rate,
                                      self.truck_spec.leaf_rest) if a.fric_act.size else None)
+        # the air-sprung corners' gas law after every step (bag motors air_<corner>); None: no air axle
+        self.air = (AirSprings(m, self.params, self.corners)
+                    if any(getattr(ax, "is_air", False) for ax in self.params.axles) else None)
 
     @property
     def lateral(self) -> bool:
@@ -222,10 +225,14 @@ class TruckSetup:
 
     @property
     def stepped(self) -> str | None:
-        """Why the truck needs the engine between steps (Fancher leaves, load-scaled tire springs),
-        or None: open-loop engines (rollout, the batch rollout) cannot run such a truck."""
+        """Why the truck needs the engine between steps (Fancher leaves, air springs, load-scaled
+        tire springs), or None: open-loop engines (rollout, the batch rollout) cannot run such a
+        truck.  An air-sprung truck rolled out open-loop would run its linearised bags only (the
+        bag motors at 0): refused, not approximated."""
         if self.leaves is not None:
             return "Fancher leaf friction is updated every step"
+        if self.air is not None:
+            return "the air springs' gas law (bag motors air_<corner>) is updated every step"
         if self.lateral:
             return "the lateral tire forces follow the vertical loads every period"
         if self.load_scaled:
@@ -242,18 +249,27 @@ class TruckSetup:
 
     def step_period(self, d=None) -> None:
         """One control period of physics on ``d`` (default :attr:`data`): ``mj_step`` × :attr:`nsub`,
-        with the Fancher leaves' friction after every step (:attr:`leaves`, from the state their
-        :meth:`~truckride.truck.components.FancherLeaves.begin` set) where the truck has them."""
+        with the Fancher leaves' friction (:attr:`leaves`) and the air springs' gas (:attr:`air`)
+        after every step, from the state their ``begin`` set, where the truck has them."""
         import mujoco
 
         d = self.data if d is None else d
-        if self.leaves is None:
+        if self.leaves is None and self.air is None:
             mujoco.mj_step(self.model, d, self.nsub)
             return
-        step = self.leaves.step
+        if self.air is None:
+            step = self.leaves.step
+            for _ in range(self.nsub):
+                mujoco.mj_step(self.model, d)
+                step(d.ten_length, d.ctrl, d.qvel)
+            return
+        fan = None if self.leaves is None else self.leaves.step
+        air = self.air.step
         for _ in range(self.nsub):
             mujoco.mj_step(self.model, d)
-            step(d.ten_length, d.ctrl, d.qvel)
+            if fan is not None:
+                fan(d.ten_length, d.ctrl, d.qvel)
+            air(d.ten_length, d.ctrl, d.qvel)
 
     def sensor_adr(self, name: str) -> int:
         """Address of sensor ``name`` in ``sensordata`` (:func:`truckride.truck.addresses.sensor_adr`)."""
@@ -342,6 +358,8 @@ class TruckSetup:
         self.springs.begin(self._fz0)  # the friction limit follows the static loads
         if self.leaves is not None:
             self.leaves.begin(d.ten_length)
+        if self.air is not None:  # the bags charged to carry the equilibrium's loads (motors at 0 now)
+            self.air.begin(d.ten_length)
         return res
 
     # ------------------------------------------------------------------ road
