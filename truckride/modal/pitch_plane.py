@@ -38,7 +38,9 @@ import numpy as np
 
 from truckride.errors import InputError
 from truckride.modal.system import LinearModel, SystemBuilder
+from truckride.modal.bogies import group_name
 from truckride.params import GRAVITY, VehicleParams, load_params
+from truckride.params.vehicle import LEAD_UNIT
 
 __all__ = ["SeatedBody", "CarriedGeometry", "frame_beam", "frame_items", "frame_lumped", "frame_modes", "seated_driver", "build_pitch_plane",
            "static_deflections", "DEFAULT_N_MODES"]
@@ -46,6 +48,9 @@ __all__ = ["SeatedBody", "CarriedGeometry", "frame_beam", "frame_items", "frame_
 DEFAULT_N_MODES = 3
 SPEED_SERVO_TAU = 0.05  #: [s] time constant of the MuJoCo truck's speed servo (truckride.truck.builder)
 FORE_AFT = ("held", "servo")
+#: air axles: "slow" — the bags' slow-limit rate (bag + reservoir at one pressure); "zener" — with
+#: the pipe's Zener branch as one internal state per axle (truckride.modal.bogies.with_air_zener)
+AIR_MODELS = ("slow", "zener")
 
 #: Heights of the driver segments' centres above the cushion top [m] (the MuJoCo truck's seated
 #: pose, :data:`truckride.truck.driver.POSE`; tested equal).
@@ -276,6 +281,8 @@ def build_pitch_plane(
     carried: bool = False,
     fore_aft: str = "held",
     geometry: CarriedGeometry | None = None,
+    coupling="pin",
+    air: str = "slow",
 ) -> LinearModel:
     """Assemble the pitch-plane truck as a named linear state-space model.
 
@@ -346,31 +353,28 @@ def build_pitch_plane(
     InputError
         Bad parameters or ``n_modes < 0``.
     """
+    from truckride._validate import choice
+    from truckride.modal.bogies import add_axles
+    from truckride.modal.units import add_couplings, add_unit_frame
+
     p = load_params(params)
-    modes, beam = frame_modes(p, n_modes, rayleigh=rayleigh, structural_damping=structural_damping,
-                              heights=heights)
+    choice("air", air, AIR_MODELS)
+    if carried and p.trailers:
+        raise InputError("carried=True is built for a single unit; a trailer's fore-aft carriage through the "
+                         "fifth wheel is not modelled: use carried=False for an articulated vehicle")
+    if air == "zener" and not force_inputs:
+        raise InputError("air='zener' puts its Zener branch on the suspension force inputs: needs force_inputs=True")
+    mode_options = dict(rayleigh=rayleigh, structural_damping=structural_damping, heights=heights)
     geo = geometry or CarriedGeometry()
     body = seated_driver(p) if driver is True else (driver or None)
     if body is not None:
         body = _as_seated_body(body)
     L = p.frame.length
     sb = SystemBuilder()
-    frame_names = [f"frame_{n}" for n in modes.names]
-    sl = sb.add_body(frame_names, np.diag(modes.modal_mass), np.diag(modes.modal_stiffness),
-                     np.diag(beam.mu_I * modes.modal_stiffness))
+    lead = add_unit_frame(sb, p, LEAD_UNIT, n_modes, **mode_options)
+    modes, beam, sl = lead.modes, lead.beam, lead.dofs
     nf = sl.stop
-
-    def frame_pt(x):
-        v = np.zeros(nf)
-        v[sl] = modes.shapes(np.array([x]))[:, 0]
-        return v
-
-    def frame_slope(x):
-        v = np.zeros(nf)
-        v[sl] = modes.shapes(np.array([x]), 1)[:, 0]
-        return v
-
-    from truckride._validate import choice
+    frame_pt, frame_slope = lead.pt, lead.slope
 
     choice("fore_aft", fore_aft, FORE_AFT)
     surge = None
@@ -383,23 +387,27 @@ def build_pitch_plane(
         _item_gravity(sb, p, frame_slope)
 
     rigid = [("frame_bounce", 1.0)]
-    # axles
-    for a in p.axles:
-        sb.add_body([f"{a.name}_axle"], [[a.unsprung_mass]])
-        rigid.append((f"{a.name}_axle", 1.0))
-    for a in p.axles:
-        top = frame_pt(a.x)
-        ax = sb.unit(f"{a.name}_axle")
-        sb.spring(f"{a.name}_susp", top, ax, a.suspension.spring_rate, a.suspension.damping)
-        sb.tire(f"{a.name}_tire", ax, f"road_{a.name}", a.tire.axle_stiffness, a.tire.axle_damping)
-        if force_inputs:
-            sb.force_input(f"{a.name}_susp_force", top, ax)
+    # the trailers' frames, each pinned to the unit towing it (truckride.modal.units)
+    frames = {LEAD_UNIT: lead}
+    for t in p.trailers:
+        frames[t.name] = add_unit_frame(sb, p, t.name, n_modes, **mode_options)
+        rigid.append((frames[t.name].bounce, 1.0))
+    # axles: single, bogies, air (truckride.modal.bogies)
+    group_outputs = add_axles(sb, p, frames, rigid, force_inputs=force_inputs)
+    couplings = add_couplings(sb, p, frames, coupling)
     if carried:
         # axles hang height_above_axles below the frame axis on their segment (fore-aft with the
         # frame slope); the spring load W the axle seat carries acts there too, upward: net
         # potential −W·h_a·cos θ with the axle's own weight (tire force W + m_u g up, weight down)
         h_a = p.frame.height_above_axles
-        for a, W in zip(p.axles, _static_spring_loads(p, body.total_mass if body is not None else 0.0), strict=True):
+        dm = body.total_mass if body is not None else 0.0
+        if p.bogies:  # a bogie's load splits by its shares (the rigid statics of the MuJoCo preloads)
+            from truckride.params.statics import static_solution
+
+            spring_loads = static_solution(p, dm).axle_loads
+        else:
+            spring_loads = _static_spring_loads(p, dm)
+        for a, W in zip(p.axles, spring_loads, strict=True):
             sb.carried_mass(a.unsprung_mass, [(frame_slope(a.x), -h_a)], surge)
             r = sb.pad(frame_slope(a.x))
             # carried_mass added +m_u g h_a r rᵀ (weight below the pivot); the tire's upward
@@ -478,7 +486,7 @@ def build_pitch_plane(
         sb.add_coupling(np.zeros((sb.n, sb.n)), m_all / SPEED_SERVO_TAU * np.outer(e, e))
     # outputs
     for a in p.axles:
-        sb.output(f"frame_{a.name}_acc", "acc", frame_pt(a.x), unit="m/s^2")
+        sb.output(f"frame_{a.name}_acc", "acc", frames[a.unit].pt(a.x), unit="m/s^2")
     sb.output("frame_mid_acc", "acc", frame_pt(L / 2), unit="m/s^2")
     sb.output("frame_seat_acc", "acc", frame_pt(p.seat.x), unit="m/s^2")
     for name, x in (frame_points or {}).items():
@@ -487,6 +495,16 @@ def build_pitch_plane(
         sb.output(f"frame_{name}_acc", "acc", frame_pt(x), unit="m/s^2")
     sb.output("frame_cg_acc", "acc", sb.pad(sb.unit("frame_bounce")[:nf]), unit="m/s^2")
     sb.output("frame_pitch_acc", "acc", sb.pad(sb.unit("frame_pitch")[:nf]), unit="rad/s^2")
+    for t in p.trailers:
+        fr = frames[t.name]
+        x_mid = fr.x0 + fr.length / 2
+        sb.output(f"{t.name}_frame_mid_acc", "acc", fr.pt(x_mid), unit="m/s^2")
+        sb.output(f"{t.name}_frame_cg_acc", "acc", sb.unit(fr.bounce), unit="m/s^2")
+        sb.output(f"{t.name}_frame_pitch_acc", "acc", sb.unit(f"{fr.prefix}frame_pitch"), unit="rad/s^2")
+        sb.output(f"{t.name}_coupling_acc", "acc", fr.pt(t.coupling.x), unit="m/s^2")
+        if couplings[t.name] != "pin":
+            sb.output(f"{t.name}_coupling_defl", "deflection", f"{t.name}_coupling", unit="m")
+            sb.output(f"{t.name}_coupling_force", "force", f"{t.name}_coupling", unit="N")
     if p.body is not None:
         sb.output("cargo_acc", "acc", sb.unit("cargo_bounce"), unit="m/s^2")
         sb.output("cargo_pitch_acc", "acc", sb.unit("cargo_pitch"), unit="rad/s^2")
@@ -507,9 +525,14 @@ def build_pitch_plane(
         sb.output(f"{a.name}_susp_rate", "rate", f"{a.name}_susp", unit="m/s")
         sb.output(f"{a.name}_tire_force", "force", f"{a.name}_tire", unit="N")
     sb.output("seat_susp_defl", "deflection", "seat_suspension", unit="m")
+    for name, kind, arg, unit in group_outputs:
+        sb.output(name, kind, arg, unit=unit)
     r = np.zeros(sb.n)
     for name, val in rigid:
         r[sb.dofs.index(name)] = val
+    r_full = r
+    if sb.constraints:  # over the kept coordinates (r satisfies the pins: every unit rises by 1)
+        r = r[sb.reduction()[1]]
     meta = {
         "model": "pitch_plane", "params": p.name, "n_modes": int(n_modes),
         "structural_damping": bool(structural_damping), "rayleigh": bool(rayleigh),
@@ -519,16 +542,30 @@ def build_pitch_plane(
         "heights": bool(heights),
         "carried": bool(carried),
     }
+    if p.trailers or p.bogies or any(a.is_air for a in p.axles):
+        meta.update({
+            "units": list(p.unit_names), "axle_units": [a.unit for a in p.axles],
+            "unit_frame_frequencies_hz": {u: [float(v) for v in fr.modes.frequencies] for u, fr in frames.items()},
+            "bogies": [{"name": group_name(b), "kind": b.kind, "axles": list(b.axles)} for b in p.bogies],
+            "couplings": couplings, "air": air,
+        })
+    if sb.constraints:
+        meta["rigid_translation_full"] = r_full.tolist()  # over every DOF, eliminated ones too
     from truckride.params.statics import axle_cams
 
     cams = axle_cams(p, body.total_mass if body is not None else 0.0)
     meta["tandem_cams"] = cams  # the tires' enveloping filter (None: point followers)
     model = sb.build(meta)
     model.meta["params_object"] = p
+    if air == "zener":
+        from truckride.modal.bogies import with_air_zener
+
+        model = with_air_zener(model)
     return model
 
 
-def _add_cargo_body(sb: SystemBuilder, b, frame_pt, frame_slope, h_top: float, carried: bool, surge, rigid) -> None:
+def _add_cargo_body(sb: SystemBuilder, b, frame_pt, frame_slope, h_top: float, carried: bool, surge, rigid,
+                    prefix: str = "") -> None:
     """The cargo body on its subframe mounts (:class:`~truckride.params.BodyParams`), as the MuJoCo
     builder makes it (:func:`truckride.truck.subsystems.payload.build_cargo_body`).
 
@@ -541,16 +578,17 @@ def _add_cargo_body(sb: SystemBuilder, b, frame_pt, frame_slope, h_top: float, c
     ``u = h_top w'(x_r) + (z − h_top) θ_b`` (:meth:`SystemBuilder.carried_mass`: the fore-aft
     inertia ``m u uᵀ`` and the weight at height ``−m g Σ h r rᵀ``), as the cab about its hinge.
     """
-    sb.add_body(["cargo_bounce", "cargo_pitch"], np.diag([b.mass, b.pitch_inertia]))
-    rigid.append(("cargo_bounce", 1.0))
+    sb.add_body([f"{prefix}cargo_bounce", f"{prefix}cargo_pitch"], np.diag([b.mass, b.pitch_inertia]))
+    rigid.append((f"{prefix}cargo_bounce", 1.0))
     if carried:
-        sb.carried_mass(b.mass, [(frame_slope(b.pivot_x), h_top), (sb.unit("cargo_pitch"), b.z - h_top)], surge)
+        sb.carried_mass(b.mass, [(frame_slope(b.pivot_x), h_top), (sb.unit(f"{prefix}cargo_pitch"), b.z - h_top)],
+                        surge)
 
     def body_pt(x):
-        return sb.unit("cargo_bounce") + (x - b.x) * sb.unit("cargo_pitch")
+        return sb.unit(f"{prefix}cargo_bounce") + (x - b.x) * sb.unit(f"{prefix}cargo_pitch")
 
     for i, (xm, k, c) in enumerate(zip(b.mount_x, b.mount_k, b.mount_c, strict=True)):
-        sb.spring(f"cargo_mount{i}", body_pt(xm), frame_pt(xm), k, c)
+        sb.spring(f"{prefix}cargo_mount{i}", body_pt(xm), frame_pt(xm), k, c)
 
 
 def _item_gravity(sb: SystemBuilder, p: VehicleParams, frame_slope) -> None:

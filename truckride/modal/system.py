@@ -274,7 +274,7 @@ class SystemBuilder:
         M, K, C, E, _ = self._assemble()
         T, keep = self.reduction()
         e = [c[2] for c in self.constraints]
-        G = np.array([c[1] for c in self.constraints]).reshape(len(e), self.n)
+        G = np.array([self.pad(c[1]) for c in self.constraints]).reshape(len(e), self.n)
         res = K @ (T @ np.asarray(q_r, float)) - np.asarray(load, float)
         lam = np.linalg.solve(G[:, e].T, res[e])
         return {c[0]: float(v) for c, v in zip(self.constraints, lam, strict=True)}

@@ -54,7 +54,7 @@ __all__ = ["TruckMode", "truck_modes", "damped_modes", "low_damping_reason", "do
 
 FRAME_POINTS = 9  #: frame stations (ends included, equally spaced) in the shared MAC coordinates
 #: the motion groups a mode is labelled with (``axle <name>`` for each axle)
-LABELS = ("body", "frame bending", "frame torsion", "cargo", "axle", "cab", "seat", "driver")
+LABELS = ("body", "frame bending", "frame torsion", "cargo", "axle", "bogie", "trailer", "cab", "seat", "driver")
 _CHASSIS = ("frame", "payload", "frame items", "cargo")
 
 
@@ -81,6 +81,8 @@ def _part_group(name: str) -> str:
     else ``other`` (the part groups :func:`dof_group` and :func:`body_group` share)."""
     if name.startswith("axle_"):
         return "axle " + name.split("_")[1]
+    if name.startswith("rocker_"):
+        return "bogie " + name[len("rocker_"):].rsplit("_", 1)[0]
     for g in ("cab", "seat", "driver", "cargo"):
         if name.startswith(g):
             return g
@@ -120,6 +122,39 @@ def body_group(body: str) -> str:
     return _part_group(body)
 
 
+def unit_groups(m) -> dict[int, str]:
+    """Body id → ``trailer <name>`` for every body of a trailer's chassis (its frame segments, the items
+    welded to them: the subtree of its ``hitch_<name>`` body, axles and rockers excepted)."""
+    out = {}
+    hitches = {b: m.body(b).name[len("hitch_"):] for b in range(1, m.nbody) if m.body(b).name.startswith("hitch_")}
+    for b in range(1, m.nbody):
+        name = m.body(b).name
+        if name.startswith(("axle_", "rocker_")):
+            continue
+        p = b
+        while p > 0 and p not in hitches:
+            p = int(m.body_parentid[p])
+        if p > 0:
+            out[b] = f"trailer {hitches[p]}"
+    return out
+
+
+def bogie_groups(m) -> dict[str, tuple[str, str]]:
+    """Bogie name ``<a1>_<a2>`` → its two axles, found from the walking beams' ``bogie_<a1>_<a2>_L``
+    tendons and the equalisers' ``rocker_<a1>_<a2>_L`` bodies."""
+    import mujoco
+
+    axles = [m.body(b).name[len("axle_"):] for b in range(1, m.nbody) if m.body(b).name.startswith("axle_")]
+    out = {}
+    for a1 in axles:
+        for a2 in axles:
+            n = f"{a1}_{a2}"
+            if a1 != a2 and (mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, f"bogie_{n}_L") >= 0
+                             or mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"rocker_{n}_L") >= 0):
+                out[n] = (a1, a2)
+    return out
+
+
 class EnergySplit:
     """Kinetic-energy shares of mode shapes of one MuJoCo model at one state (see the module docstring).
 
@@ -144,6 +179,7 @@ class EnergySplit:
         nv = m.nv
         jacp, jacr = np.zeros((3, nv)), np.zeros((3, nv))
         self.group_M: dict[str, np.ndarray] = {}
+        self._units = unit_groups(m)
         for b in range(1, m.nbody):
             if m.body_mass[b] <= 0.0:
                 continue
@@ -151,20 +187,27 @@ class EnergySplit:
             R = d.ximat[b].reshape(3, 3)
             inertia = R @ np.diag(m.body_inertia[b]) @ R.T
             Mb = m.body_mass[b] * jacp.T @ jacp + jacr.T @ inertia @ jacr
-            g = body_group(m.body(b).name)
+            g = self._units.get(b) or body_group(m.body(b).name)
             self.group_M[g] = self.group_M.get(g, 0.0) + Mb
         # the frame's hinge armature is the spread items' rotary-inertia correction (negative:
         # truckride.truck.subsystems.payload.spread_rotary_armature), so it is the payload's energy,
         # or the other frame items' where no welded payload is left (a cargo body on mounts)
         spread = "payload" if "payload" in self.group_M else "frame items"
         for i in np.flatnonzero(m.dof_armature):
-            g = body_group(m.body(int(m.dof_bodyid[i])).name)
+            bi = int(m.dof_bodyid[i])
+            g = self._units.get(bi) or body_group(m.body(bi).name)
             g = spread if g == "frame" else g
             self.group_M.setdefault(g, np.zeros((nv, nv)))[i, i] += m.dof_armature[i]
         total = sum(self.group_M.values())
         self.residual = float(np.max(np.abs(total - self.M)) / np.max(np.abs(self.M)))
         joints = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, int(m.dof_jntid[i])) for i in range(nv)]
-        kind = np.array([dof_group(j) for j in joints])
+        # a trailer's own dofs (its frame's hinges, its coupling) are its group's, not the lead chassis'
+        kind = np.array([self._units.get(int(m.dof_bodyid[i])) or dof_group(j) for i, j in enumerate(joints)])
+        self._trailer_dofs = {g: (np.flatnonzero(kind == g), np.array([j.endswith("_bend") for j in joints]),
+                                  np.array([j.endswith("_twist") for j in joints]))
+                              for g in set(self._units.values()) if g.startswith("trailer ")}
+        self._diagM = np.diag(self.M).copy()
+        self._bogies = bogie_groups(m)
         self._rigid = np.flatnonzero(kind == "body")
         self._bend, self._twist = kind == "frame bending", kind == "frame torsion"
         self._cargo = kind == "cargo"
@@ -221,7 +264,26 @@ class EnergySplit:
         """(label, its share, motion shares, body shares) of the shape ``v``."""
         s = self.shares(v)
         lab = max(s, key=s.get)
-        return lab, s[lab], s, self.body_shares(v)
+        share = s[lab]
+        for name, (a1, a2) in self._bogies.items():
+            # a bogie's own mode moves both of its axles (the beam's or the rocker's pitch, the tandem's hop)
+            both = s.get(f"axle {a1}", 0.0) + s.get(f"axle {a2}", 0.0) + s.get(f"bogie {name}", 0.0)
+            if lab in (f"axle {a1}", f"axle {a2}", f"bogie {name}") and min(s.get(f"axle {a1}", 0.0),
+                                                                         s.get(f"axle {a2}", 0.0)) > 0.2 * both:
+                lab, share = f"bogie {name}", both
+        if lab in self._trailer_dofs:
+            lab = f"{lab} {self._trailer_motion(lab, np.asarray(v, dtype=float))}"
+        return lab, share, s, self.body_shares(v)
+
+    def _trailer_motion(self, group: str, v) -> str:
+        """``body``, ``bending`` or ``torsion``: which of the trailer's own dofs carries the most of the
+        mode's kinetic energy by the diagonal of M (a proxy, the trailer's rigid motion being its
+        coupling's hinges and the lead unit's motion)."""
+        idx, bend, twist = self._trailer_dofs[group]
+        e = self._diagM * v * v
+        eb, et = float(e[idx][bend[idx]].sum()), float(e[idx][twist[idx]].sum())
+        er = float(e[idx].sum()) - eb - et
+        return max((("body", er), ("bending", eb), ("torsion", et)), key=lambda t: t[1])[0]
 
 
 def _static_truck(params, options, speed=None):

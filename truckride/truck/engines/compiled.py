@@ -39,7 +39,7 @@ from truckride.truck.record import RunRecord
 from truckride.truck.setup import VELOCITY_LIMIT, TireSchedule
 
 __all__ = ["run_compiled", "run_compiled_fleet", "compiled_plugin", "available", "Fleet", "Schedule",
-           "Corners", "Leaves", "Springs", "EcuState", "Records"]
+           "Corners", "Leaves", "Air", "Springs", "EcuState", "Records"]
 
 #: the trucks: model and data pointers, per truck the addresses of its mjData's sensordata, ctrl,
 #: qvel, qfrc_constraint, warning counters, actuator_force, actuator_length, qpos, ten_length and
@@ -53,15 +53,22 @@ Schedule = namedtuple("Schedule", "U act")
 #: body z velocity addresses (3, nc), each truck's static sensordata
 Corners = namedtuple("Corners", "truck corner damp_act defl_adr vel_adr bw_adr static")
 #: the Fancher leaves (``on`` False: none): tendons, joint coefficients, step, equilibrium lengths,
-#: friction state g and last compression per truck, the law's constants per truck, the motors
-Leaves = namedtuple("Leaves", "on leaf_ids lcoef h L0 g dp fc0 kw beta fric_act")
+#: friction state g and last compression per truck, the law's constants per truck, the motors, and
+#: the rows' corners (all of them on a truck of steel leaves)
+Leaves = namedtuple("Leaves", "on leaf_ids lcoef h L0 g dp fc0 kw beta fric_act rows")
+#: the air springs (``on`` False: none; :class:`~truckride.truck.components.AirSprings`): tendons,
+#: joint coefficients, step; per truck the equilibrium lengths, rates, spring forces, gas state
+#: (n, 3) and packed law (n, N_PACKED); the bogie pairs, bag motors; per truck the compressions and
+#: the motors' forces of the last step; the rows' corners
+Air = namedtuple("Air", "on ten_ids lcoef h L0 k F0 gas P pairs act x force rows")
 #: the load-scaled tire springs (:meth:`~truckride.truck.components.LoadScaledSprings.pack`): idx (4, n), par per truck
 Springs = namedtuple("Springs", "idx par")
 #: the ECU kernel's arrays (:class:`~truckride.control.compiled.CompiledECU` and its outputs)
 EcuState = namedtuple("EcuState", "icfg fcfg sig term_kind term_p0 term_s0 term_ns term_w corner_t0 corner_nt P S "
                                   "damper_kind c_lo c_hi c_passive sens dbuf vbuf head f_out f_del clipped scratch")
 #: the records (n_trucks, rows, ·): sensordata, qfrc_constraint, damper force, delivered force,
-#: clipped, leaf friction; ``trace`` (rows, nq) of truck 0 every ``every`` periods (0: none)
+#: clipped, leaf friction (the Fancher motors' and the bag motors' force along the tendon, per
+#: corner); ``trace`` (rows, nq) of truck 0 every ``every`` periods (0: none)
 Records = namedtuple("Records", "sd qc damp fdel clip fric trace every")
 
 if available():
@@ -76,12 +83,14 @@ if available():
 
     # the kernel inlines the truck's per-step physics and calls the ECU kernel: numba's cache of this
     # module must follow their sources too
-    refresh_cache(__file__, [m.__file__ for m in (_tk, _ck, _cc)] + [os.path.join(os.path.dirname(__file__),
-                                                                                 "native.py")])
+    import truckride.suspension.air_spring as _as
+
+    refresh_cache(__file__, [m.__file__ for m in (_tk, _ck, _cc, _as)] + [os.path.join(os.path.dirname(__file__),
+                                                                                      "native.py")])
 
     from truckride.control.compiled import _ecu_kernel
     from truckride.truck.engines.native import f64_ptr, i32_ptr, mj_step
-    from truckride.truck.kernels import fancher_leaves, load_scaled_springs
+    from truckride.truck.kernels import air_springs, fancher_leaves, load_scaled_springs
 
     _mj_step, _f64_ptr, _i32_ptr = mj_step(), f64_ptr(), i32_ptr()
 
@@ -98,12 +107,13 @@ if available():
         return de, ra, ba, wa, vt
 
     @njit(cache=True, nogil=True)
-    def _fleet_periods(trucks, fidx, k_from, k_to, k0, F, R, C, L, T, E, noise, rec, plug):
+    def _fleet_periods(trucks, fidx, k_from, k_to, k0, F, R, C, L, A, T, E, noise, rec, plug):
         """Periods ``k_from … k_to`` (record rows ``k − k0``) of the trucks ``trucks`` (their flat
         corners ``fidx``), without the GIL: disjoint truck sets run in parallel threads.  Per period:
-        each truck's ``nsub`` steps with its Fancher leaves after each, its load-scaled springs, its
-        tire controls; then (``plug``) the ECU for every corner and the damper forces; the records.
-        Returns ``truck * (k_to + 1) + period`` of the first failed stability test, or −1."""
+        each truck's ``nsub`` steps with its Fancher leaves and air springs after each, its
+        load-scaled springs, its tire controls; then (``plug``) the ECU for every corner and the
+        damper forces; the records.  Returns ``truck * (k_to + 1) + period`` of the first failed
+        stability test, or −1."""
         nsd, nu, nv, nq, ntl = F.sizes[0], F.sizes[1], F.sizes[2], F.sizes[5], F.sizes[6]
         nf = C.truck.shape[0]
         ncl = L.leaf_ids.shape[0]
@@ -123,9 +133,16 @@ if available():
                         fancher_leaves(carray(_f64_ptr(F.adr[t, 8]), (ntl,)), carray(_f64_ptr(F.adr[t, 2]), (nv,)),
                                        L.lcoef, L.h, L.leaf_ids, L.L0[t], L.g[t], L.dp[t], fan_dn, L.fc0[t], L.kw[t],
                                        L.beta[t], ctrl, L.fric_act)
+                    if A.on:
+                        air_springs(carray(_f64_ptr(F.adr[t, 8]), (ntl,)), carray(_f64_ptr(F.adr[t, 2]), (nv,)),
+                                    A.lcoef, A.h, A.ten_ids, A.L0[t], A.k[t], A.F0[t], A.gas[t], A.P[t], A.pairs,
+                                    ctrl, A.act, A.x[t], A.force[t])
                 if L.on:
                     for i in range(ncl):
-                        rec.fric[t, j, i] = -L.g[t, i]
+                        rec.fric[t, j, L.rows[i]] = -L.g[t, i]
+                if A.on:
+                    for i in range(A.rows.shape[0]):
+                        rec.fric[t, j, A.rows[i]] = A.force[t, i]
                 if T.idx.shape[1]:
                     load_scaled_springs(carray(_f64_ptr(F.adr[t, 5]), (nu,)), ctrl,
                                         carray(_f64_ptr(F.adr[t, 9]), (nv,)), carray(_f64_ptr(F.adr[t, 6]), (nu,)),
@@ -179,7 +196,7 @@ if available():
 def _kernel_state(setups, cpl, rows: int, every: int = 0, n_trace: int = 1):
     """The kernel's named tuples for ``setups`` (each at its equilibrium) and the ECU ``cpl``, with
     records of ``rows`` instants (``every`` > 0: truck 0's qpos every ``every`` periods into
-    ``n_trace`` rows).  Returns (Fleet, Corners, Leaves, Springs, EcuState, Records, FleetIndex)."""
+    ``n_trace`` rows).  Returns (Fleet, Corners, Leaves, Air, Springs, EcuState, Records, FleetIndex)."""
     f = np.ascontiguousarray
     s0 = setups[0]
     m0 = s0.model
@@ -203,13 +220,16 @@ def _kernel_state(setups, cpl, rows: int, every: int = 0, n_trace: int = 1):
     if s0.leaves is not None:  # each truck's law constants and friction state (compression from its equilibrium)
         fan_c = [f(np.stack([s.leaves.constants[k] for s in setups]), dtype=float) for k in range(3)]
         lcoef, h = s0.leaves.lcoef, s0.leaves.h
-        leaves = Leaves(True, f(s0.adr.leaf_ids, dtype=np.intp), lcoef, float(h),
-                        f([s.data.ten_length[s.adr.leaf_ids] for s in setups], dtype=float), np.zeros((ns, nc)),
-                        np.zeros((ns, nc)), *fan_c, f(s0.adr.fric_act, dtype=np.intp))
+        ncl = s0.leaves.leaf_ids.size
+        leaves = Leaves(True, f(s0.leaves.leaf_ids, dtype=np.intp), lcoef, float(h),
+                        f([s.data.ten_length[s.leaves.leaf_ids] for s in setups], dtype=float), np.zeros((ns, ncl)),
+                        np.zeros((ns, ncl)), *fan_c, f(s0.adr.fric_act, dtype=np.intp),
+                        f(s0.leaves.rows, dtype=np.intp))
     else:
         z = np.zeros((ns, 0))
         leaves = Leaves(False, np.zeros(0, np.intp), np.zeros((0, m0.nv)), 0.0, z, z.copy(), z.copy(), z.copy(),
-                        z.copy(), z.copy(), np.zeros(0, np.intp))
+                        z.copy(), z.copy(), np.zeros(0, np.intp), np.zeros(0, np.intp))
+    air = _air_state(setups)
     springs = Springs(s0.springs.pack()[0], f([s.springs.pack()[1] for s in setups]))
     out = cpl.outputs()
     ecu = EcuState(cpl.icfg, cpl.fcfg, cpl.sig, cpl.term_kind, cpl.term_p0, cpl.term_s0, cpl.term_ns, cpl.term_w,
@@ -218,7 +238,30 @@ def _kernel_state(setups, cpl, rows: int, every: int = 0, n_trace: int = 1):
     rec = Records(np.empty((ns, rows, m0.nsensordata)), np.zeros((ns, rows, m0.nv)), np.zeros((ns, rows, nc)),
                   np.zeros((ns, rows, nc)), np.zeros((ns, rows, nc), dtype=np.bool_), np.zeros((ns, rows, nc)),
                   np.empty((n_trace if every else 1, m0.nq)), int(every))
-    return fleet, corners, leaves, springs, ecu, rec, index
+    return fleet, corners, leaves, air, springs, ecu, rec, index
+
+
+def _air_state(setups) -> Air:
+    """The kernel's :class:`Air` for ``setups`` (each at its equilibrium: the gas state its
+    :meth:`~truckride.truck.components.AirSprings.begin` charged, copied)."""
+    f = np.ascontiguousarray
+    s0 = setups[0]
+    ns = len(setups)
+    a0 = s0.air
+    if a0 is None:
+        from truckride.suspension.air_spring import N_PACKED
+
+        z = np.zeros((ns, 0))
+        return Air(False, np.zeros(0, np.intp), np.zeros((0, s0.model.nv)), 0.0, z, z.copy(), z.copy(),
+                   np.zeros((ns, 0, 3)), np.zeros((ns, 0, N_PACKED)), np.zeros((0, 2), np.intp), np.zeros(0, np.intp),
+                   z.copy(), z.copy(), np.zeros(0, np.intp))
+    st = [s.air.state for s in setups]
+    n = a0.size
+    return Air(True, f(a0.ten_ids, dtype=np.intp), a0.lcoef, float(a0.h), f([x[0] for x in st], dtype=float),
+               f([s.air.k for s in setups], dtype=float), f([x[1] for x in st], dtype=float),
+               f([x[2] for x in st], dtype=float), f([s.air.P for s in setups], dtype=float),
+               f(a0.pairs, dtype=np.intp), f(a0.act, dtype=np.intp), np.zeros((ns, n)), np.zeros((ns, n)),
+               f(a0.rows, dtype=np.intp))
 
 
 def compiled_plugin(plugin):
@@ -285,7 +328,7 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
     cpl, plug = _packed_ecu(plugin, nc, PluginInfo(list(setup.corners), setup.control_period, setup.speed,
                                                    setup.params), "engine 'compiled'")
     C = n + 1 if keep else max(1, min(int(chunk_periods), n + 1))
-    F, Cn, L, Sp, E, rec, _ = _kernel_state([setup], cpl, C, every, n // every + 1 if every else 1)
+    F, Cn, L, A, Sp, E, rec, _ = _kernel_state([setup], cpl, C, every, n // every + 1 if every else 1)
     sched = TireSchedule(setup, n, None if keep else C)
     hub_blk, road_blk, U = sched.rows(0, C)
     act = np.ascontiguousarray(setup.adr.sched_act, dtype=np.intp)
@@ -301,7 +344,12 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
     fidx = np.arange(nc, dtype=np.int64)
 
     def flush(k0, rows):
-        fric = rec_fric[:rows].copy() if L.on else friction_from_qfrc(setup, rec_qc[:rows])
+        if L.on:
+            fric = rec_fric[:rows].copy()
+        else:
+            fric = friction_from_qfrc(setup, rec_qc[:rows])
+            if A.on:  # the bag motors' force along the tendon (no friction-loss row on an air corner)
+                fric[:, A.rows] += rec_fric[:rows, A.rows]
         part = RunRecord(rec_sd[:rows], fric, rec_damp[:rows], road_blk[:rows], hub_blk[:rows], "compiled",
                          rec_qc[:rows] if keep else rec_qc[:rows].copy())
         if k0 + rows - 1 == n:  # the last rows: the state after the last step (the energy balance's end)
@@ -330,7 +378,7 @@ def run_compiled(setup, duration=None, plugin=None, *, trace_rate: float | None 
         stop = min(n, k0 + C - 1)
         noise = cpl.draw_noise(stop - k + 1) if plug else np.zeros((1, 4, nc))  # period k's draw first
         R = Schedule(np.ascontiguousarray(U)[None], act)
-        failed = _fleet_periods(one, fidx, k, stop, k0, F, R, Cn, L, Sp, E, noise, rec, plug)
+        failed = _fleet_periods(one, fidx, k, stop, k0, F, R, Cn, L, A, Sp, E, noise, rec, plug)
         if failed >= 0:
             setup.check_stable()
             raise UnstableSimulationError(f"MuJoCo truck went unstable by t = {failed * dt:.4g} s; "
@@ -374,7 +422,7 @@ def run_compiled_fleet(setups, plugin, n: int, tables, *, nthread: int = 2):
     index = FleetIndex(setups)
     cpl, plug = _packed_ecu(plugin, ns * nc, PluginInfo(list(index.names), s0.control_period, s0.speed, s0.params,
                                                         n_trucks=ns), "the compiled fleet loop")
-    F, Cn, L, Sp, E, rec, _ = _kernel_state(setups, cpl, n + 1)
+    F, Cn, L, A, Sp, E, rec, _ = _kernel_state(setups, cpl, n + 1)
     R = Schedule(np.ascontiguousarray(np.stack([t[2] for t in tables])), np.ascontiguousarray(s0.adr.sched_act,
                                                                                                dtype=np.intp))
     for s, u in zip(setups, R.U, strict=True):
@@ -395,7 +443,8 @@ def run_compiled_fleet(setups, plugin, n: int, tables, *, nthread: int = 2):
             noise = cpl.draw_noise(stop - k + 1)
 
             def run(gi, k=k, stop=stop, noise=noise):
-                return _fleet_periods(groups[gi], fidx[gi], k, stop, 0, F, R, Cn, L, Sp, ecus[gi], noise, rec, plug)
+                return _fleet_periods(groups[gi], fidx[gi], k, stop, 0, F, R, Cn, L, A, Sp, ecus[gi], noise, rec,
+                                      plug)
 
             res = list(pool.map(run, range(len(groups)))) if pool is not None else [run(0)]
             failed = min((r for r in res if r >= 0), default=-1)
@@ -418,4 +467,10 @@ def run_compiled_fleet(setups, plugin, n: int, tables, *, nthread: int = 2):
         log["f_delivered"].extend(rec.fdel[tr, 1:n + 1, co].T)
         log["v_ext"].extend(-rec.sd[tr, 1:n + 1, va].T)
         log["clipped"].extend(rec.clip[tr, 1:n + 1, co].T)
-    return rec.sd, rec.qc, rec.damp, (rec.fric if L.on else None)
+    if A.on and not L.on:  # the friction-loss rows from qfrc_constraint, plus the bag motors' forces
+        from truckride.truck.engines.rollout import friction_from_qfrc
+
+        fric = np.stack([friction_from_qfrc(s, rec.qc[i]) for i, s in enumerate(setups)])
+        fric[:, :, A.rows] += rec.fric[:, :, A.rows]
+        return rec.sd, rec.qc, rec.damp, fric
+    return rec.sd, rec.qc, rec.damp, (rec.fric if L.on or A.on else None)

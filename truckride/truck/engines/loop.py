@@ -4,7 +4,8 @@ Per control period (all indices cached before the loop; no name look-ups, no all
 step MuJoCo ``nsub`` times, write the scheduled tire controls (one slice), update the
 :class:`~truckride.truck.plugin.Measurements` (four ufunc calls on ``sensordata`` views), call the
 plugin and write its damper forces, copy ``sensordata`` and the leaves' friction-loss forces
-(``efc_force``).  Every 10 periods, a vectorised stability test
+(``efc_force``; a Fancher leaf's friction motor's and an air spring's bag motor's force along its
+tendon, :meth:`~truckride.truck.setup.TruckSetup.step_period` steps them).  Every 10 periods, a vectorised stability test
 (:meth:`~truckride.truck.setup.TruckSetup.check_stable`).
 """
 
@@ -162,10 +163,15 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
     check = setup.check_stable
     fan = setup.leaves
     lateral = setup.update_lateral if setup.load_scaled else None
+    air = setup.air
     fast = (U is not None and tire_ctrl is not None and step_fn is None and not every and fan is None
-            and lateral is None)
+            and lateral is None and air is None)
     if fan is not None:  # Fancher leaves: their friction after every physics step (leaf_friction eq. 1)
         fan_g = fan.state[0]  # from the equilibrium (TruckSetup.reset began the leaves there)
+        fan_all = fan.rows.size == nc  # every corner a Fancher leaf (no air axle): one row copy
+        fan_rows = fan.rows
+    if air is not None:  # air springs: the bag motors' force along the tendon after every step
+        air_u, air_rows = air.state[4], air.rows
 
     def flush(k0, rows):
         """Finish rows [0, rows) of the buffers (instants k0 …) and hand them on."""
@@ -213,8 +219,15 @@ def run_loop(setup, duration=None, plugin=None, *, trace_rate: float | None = No
             for kk in range(k, stop + 1):
                 j = kk - k0
                 setup.step_period(d)
-                if fan is not None:
-                    rec_fric[j] = -fan_g  # the friction force along the leaf tendon, as efc_force
+                if fan is not None:  # the friction force along the leaf tendon, as efc_force
+                    if fan_all:
+                        rec_fric[j] = -fan_g
+                    else:
+                        rec_fric[j, fan_rows] = -fan_g
+                if air is not None:
+                    # the bag motor's force along the tendon in the friction column: the leaf-force
+                    # channel (spring + damper − column) is then the bag's gas force + damper
+                    rec_fric[j, air_rows] = air_u
                 if lateral is not None:
                     lateral(d)  # the lateral tire springs from the vertical loads of this step
                 if U is None:
