@@ -47,7 +47,7 @@ __all__ = ["GROUPS", "KINDS", "CheckResult", "NotAvailable", "Check", "Context",
 
 #: Check groups, in report order.
 GROUPS = ("frame_modes", "pitch_plane", "driver", "quarter_car", "standards", "road_events", "thesis", "realism",
-          "stationarity", "occupant")
+          "stationarity", "occupant", "configurations")
 
 #: Row kinds, see the module docstring: what a pass is worth.
 KINDS = ("validation", "consistency", "not discriminating")

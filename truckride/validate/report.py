@@ -34,6 +34,7 @@ GROUP_TITLES = {
     "realism": "8. Realism — the realistic truck vs published measurements of real trucks",
     "stationarity": "9. Stationarity — 10 s window r.m.s. of every acceleration channel over long drives",
     "occupant": "10. Occupant — multibody seated occupant: MuJoCo vs its linear twin vs ISO 5982",
+    "configurations": "11. Configurations — multi-axle rigids, bogies and tractor–semitrailers vs their statics",
 }
 
 
