@@ -131,7 +131,7 @@ class TruckSetup:
                                   visual=False if opt.visual is None else opt.visual)  # videos: visual_model()
         self.nsub = int(round(self.control_period / opt.timestep))
         if road is None:
-            length = self.speed * self.duration + params.frame.length + 4.0
+            length = self.speed * self.duration + params.length + 4.0
             road = RoadProfile.flat(length, 0.1, track_width=2.0, x0=0.0)
         if isinstance(road, RoadProfile):
             road = to_heightfield(road)

@@ -186,8 +186,8 @@ def render_video(sim, path, *, fps: float = 30.0, width: int = 960, height: int 
     opt.geomgroup[:] = [1, 1, 1, 1, 0, 0]
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-    cam.distance, cam.azimuth, cam.elevation = 15.0, -115.0, -14.0
-    x_mid = sim.params.frame.length / 2
+    cam.distance, cam.azimuth, cam.elevation = max(15.0, 1.5 * sim.params.length), -115.0, -14.0
+    x_mid = sim.params.length / 2  # the middle of the whole combination
     aw_t = aw = None
     if overlay and signals is not None and "seat_acc_z" in signals.names:
         aw_t, aw = np.asarray(signals.t, dtype=float), running_aw(signals["seat_acc_z"], signals.fs, run_in)
