@@ -77,7 +77,7 @@ def test_a_chain_of_bases_and_a_cycle(tmp_path):
 
 
 def test_a_bad_base_and_a_bad_value_are_one_line_naming_the_file_and_key(tmp_path):
-    for text, pattern in [('base = "nope"\n', r"'.*b\.toml': unknown base 'nope'; allowed: realistic, thesis or a "
+    for text, pattern in [('base = "nope"\n', r"'.*b\.toml': unknown base 'nope'; allowed: realistic, thesis(, [\w-]+)* or a "
                            r"\.toml file"),
                           ('base = "gone.toml"\n', r"'.*b\.toml': base 'gone\.toml' .* does not exist"),
                           ("base = 3\n", r"'.*b\.toml': base must be a string, got 3"),

@@ -249,7 +249,7 @@ def add_params_flags(p: argparse.ArgumentParser, default: str = "realistic", hel
     """Add ``--params NAME|FILE`` (a built-in vehicle set or a TOML file) and ``--set PATH=VALUE``
     (repeatable), read together by :func:`vehicle_params`."""
     p.add_argument("--params", default=default, metavar="NAME|FILE",
-                   help=help or f"vehicle parameter set: realistic, thesis or a TOML file (default {default})")
+                   help=help or f"vehicle parameter set: {', '.join(_builtin_sets())} or a TOML file (default {default})")
     add_set_flag(p)
 
 
@@ -303,3 +303,10 @@ def quiet_mujoco_log() -> None:
 
     if mujoco.get_mju_user_warning() is None:
         mujoco.set_mju_user_warning(_keep_mujoco_warning)
+
+
+def _builtin_sets() -> tuple[str, ...]:
+    """The built-in vehicle parameter sets' names (for help texts)."""
+    from truckride.params.io import BUILTIN_SETS
+
+    return tuple(BUILTIN_SETS)

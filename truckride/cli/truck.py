@@ -14,7 +14,11 @@ a_w of each body segment in z (Wk), x and y (the weighting of the segment's ISO 
 :func:`truckride.truck.metrics.segment_weightings`) with the head's VDV, after a run-in (``--json``:
 ``segments_z_a_w``, ``segments_x_a_w``, ``segments_y_a_w``, ``segments_weighting``, ``head_vdv``,
 ``iso2631_5`` = {"2004", "2018", "2018_reason", "2018_note"} beside the 2004 ``seat_iso2631_5``;
-a streamed drive reports z only); with ``--out`` writes the signals
+a streamed drive reports z only), then the vehicle (``vehicle`` = {name, mass_kg with the driver,
+units}) and a table per axle (``axles``: unit, station, static spring load, the axle's dynamic load
+coefficient, travel from static min/max/rms and bump/rebound stop contacts:
+:func:`truckride.truck.metrics.axle_table`; a streamed drive: stations and static loads only); with
+``--out`` writes the signals
 (NPZ and CSV), time histories, PSDs and one-third-octave spectra over the ISO 2631 (1978)
 reduced-comfort curves; with ``--video`` an offscreen video (OSMesa, EGL fallback; the
 back-end used is reported).
@@ -244,7 +248,14 @@ def run(args) -> dict:
     from truckride.errors import InputError
     from truckride.terrain import normalize_class
     from truckride.truck.drive import front_axle_stations, run_drive
-    from truckride.truck.metrics import evaluate_drive, iso2631_5_editions, segment_weightings
+    from truckride.truck.metrics import (
+        axle_table,
+        axle_table_lines,
+        evaluate_drive,
+        iso2631_5_editions,
+        segment_weightings,
+        vehicle_summary,
+    )
 
     params = vehicle_params(args)
     plugin, used = _make_plugin(args, params)
@@ -303,6 +314,8 @@ def run(args) -> dict:
         "tire_fx": bool(sim.options.tire_fx),
         "timestep": {**sim.timestep_choice.to_dict(), "fallback": fallback},
         "engine": sig.meta["engine"],
+        "vehicle": vehicle_summary(sim.params, _driver_mass(sim)),
+        "axles": axle_table(judged, sim.params, sim.truck_spec.static_loads, sim.corners),
     }
     from truckride.range_checks import truck_range_warnings
 
@@ -366,6 +379,9 @@ def run(args) -> dict:
         lines.append(f"obstacles: {'; '.join(e.spec for e in events)} (front axle starts at "
                      f"{result['events']['front_axle_start_m']:.1f} m along the road)")
     lines += _segment_table(result)
+    v = result["vehicle"]
+    lines.append(f"vehicle {v['name']}: {v['mass_kg'] / 1e3:.3f} t with the driver, units {', '.join(v['units'])}")
+    lines += axle_table_lines(result["axles"])
     if energy is not None:
         lines.append(f"energy: road input {energy['road_input_J']:.4g} J = dissipated {energy['dissipated_J']:.4g} J "
                      f"+ stored change {energy['stored_change_J']:.4g} J (balance error "
@@ -402,6 +418,12 @@ def run(args) -> dict:
     return result
 
 
+def _driver_mass(sim) -> float | None:
+    """The seated driver's mass of a built drive [kg] (its ``total_mass``; None: take the set's)."""
+    m = getattr(getattr(sim.truck_spec, "driver", None), "total_mass", None)
+    return None if m is None else float(m)
+
+
 def _segment_table(result) -> list:
     """The text report's segment table: a_w in z, x, y with each axis's ISO 2631-1 weighting
     (truckride.truck.metrics.segment_weightings) and the head's VDV: the --json numbers."""
@@ -431,6 +453,7 @@ def _run_streamed(args) -> dict:
     from truckride.params.vehicle import vehicle_warnings
     from truckride.terrain import close_period, generate_road, normalize_class, to_heightfield
     from truckride.truck.longdrive import drive_streamed
+    from truckride.truck.metrics import vehicle_summary
     from truckride.truck.options import BuildOptions
     from truckride.truck.simulate import TruckSimulation
 
@@ -466,6 +489,10 @@ def _run_streamed(args) -> dict:
         "tire_liftoff_fraction": res.tire_liftoff,
         "travel_peak_m": res.travel_peak,
         "timestep": tc.to_dict(), "engine": res.engine, "warnings": vehicle_warnings(params) + list(res.warnings),
+        "vehicle": vehicle_summary(sim.params, _driver_mass(sim)),
+        # streamed: no record to judge per axle; the stations and static loads only
+        "axles": [{"name": a.name, "unit": a.unit, "x": float(a.x), "air": bool(a.is_air),
+                   "static_load_N": float(sim.truck_spec.static_loads[a.name])} for a in sim.params.axles],
         "streamed": {"road_period_m": float(road.x[-1] - road.x[0]), "weighting": "IIR (streaming)",
                      "records": res.files},
     }

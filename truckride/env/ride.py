@@ -147,6 +147,7 @@ class Ride(base.Task):
         check_random(random)
         super().__init__(random=random)
         from truckride.params import load_params
+        from truckride.params.io import BUILTIN_SETS
         from truckride.terrain import normalize_class
         from truckride.truck.builder import corner_names
 
@@ -158,7 +159,7 @@ class Ride(base.Task):
         elif isinstance(o["params"], VehicleParams):
             self.params = o["params"]
         else:
-            raise InputError(f"params must be a parameter-set name (realistic, thesis), a TOML path or a "
+            raise InputError(f"params must be a parameter-set name ({', '.join(BUILTIN_SETS)}), a TOML path or a "
                              f"VehicleParams, got {o['params']!r}")
         rc = o["road_classes"]
         if isinstance(rc, str):

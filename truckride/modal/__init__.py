@@ -12,7 +12,8 @@ builder.
 >>> 0.3 < a.a_w["seat_acc"] < 3.0
 True
 
-Modules: :mod:`.system` (named linear systems), :mod:`.pitch_plane`, :mod:`.quarter_car`,
+Modules: :mod:`.system` (named linear systems), :mod:`.pitch_plane` (with :mod:`.units`: trailers and
+their couplings, :mod:`.bogies`: axles, bogies, air springs), :mod:`.quarter_car`,
 :mod:`.response` (ZOH, integrator, co-simulation, drive), :mod:`.spectral`, :mod:`.sine_study`.
 """
 
@@ -29,6 +30,8 @@ _EXPORTS = {
                  "equivalent_friction", "frequency_grid", "friction_laws", "response_psd", "road_time_psd",
                  "spectral_comfort", "statistical_linearization_damping"),
     "system": ("Element", "LinearModel", "Mode", "SystemBuilder"),
+    "units": ("StaticLoads", "static_loads"),
+    "bogies": ("with_air_zener",),
 }
 
 __all__ = [
@@ -68,6 +71,9 @@ __all__ = [
     "sine_study",
     "spectral_comfort",
     "static_deflections",
+    "static_loads",
+    "StaticLoads",
+    "with_air_zener",
 ]
 
 __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -57,6 +57,8 @@ and the axle (and its force input ``<axle>_susp_force``).  What carries the load
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from truckride.errors import InputError
@@ -70,6 +72,7 @@ def group_name(bogie) -> str:
     return f"{bogie.axles[0]}_{bogie.axles[1]}"
 
 
+@dataclass(frozen=True)
 class BogieGeometry:
     """Kinematics of one bogie's load-sharing spring, eqs. (1)–(2).
 
@@ -82,15 +85,16 @@ class BogieGeometry:
     top : list of (weight, station)
         ``Σ s_i f_i`` as weights on frame stations [m].
     pivot_x : float
-        Station of the pivot (beam) or of the rocker [m].
+        Station of the beam's pivot or of the rocker [m] (an air bogie: the load's centre).
+    leaf : tuple or None
+        Equaliser: ``(g₁, g₂, k₁, k₂, f₁, f₂)``, the ``f_i`` as ``[(weight, station)]``.
     """
 
-    def __init__(self, shares, rate, top, pivot_x, leaf=None):
-        self.shares = shares
-        self.rate = rate
-        self.top = top
-        self.pivot_x = pivot_x
-        self.leaf = leaf  # equaliser: (g1, g2, k1, k2, [(w, x)] of f1, [(w, x)] of f2)
+    shares: tuple
+    rate: float
+    top: list
+    pivot_x: float
+    leaf: tuple | None = None
 
 
 def bogie_geometry(params, bogie) -> BogieGeometry:

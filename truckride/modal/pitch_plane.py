@@ -9,7 +9,13 @@ Model
   with ``τ = μ_I/E``).
 * **Axles**: one unsprung mass per axle on its tires (spring + damper to the road input),
   hung from the frame at the axle station by the suspension (spring + linear damper; the damper
-  may be replaced by a force input for nonlinear/semi-active dampers).
+  may be replaced by a force input for nonlinear/semi-active dampers). Any number per unit; a
+  bogie's two axles share one load-sharing spring (walking beam with its beam inertia, equaliser
+  with its rocker condensed, connected air bags), air axles take their bags' slow-limit rate or,
+  with ``air="zener"``, the pipe's Zener state (:mod:`truckride.modal.bogies`).
+* **Trailers** (``VehicleParams.trailers``): each its own loaded free-free frame (rigid bounce,
+  pitch and bending modes), pinned to the unit towing it at the kingpin by elimination of its
+  bounce (the articulated pitch-plane vehicle of Cole & Cebon 1992; :mod:`truckride.modal.units`).
 * **Cargo body** (when the parameter set has one, ``VehicleParams.body``): rigid bounce + pitch
   on its front (compliant) and rear (shear-plate) subframe mounts, carried fore-aft at the rear
   mounts (:func:`_add_cargo_body`); the subframe, a frame item, is in the frame modes.
@@ -37,8 +43,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from truckride.errors import InputError
-from truckride.modal.system import LinearModel, SystemBuilder
 from truckride.modal.bogies import group_name
+from truckride.modal.system import LinearModel, SystemBuilder
 from truckride.params import GRAVITY, VehicleParams, load_params
 from truckride.params.vehicle import LEAD_UNIT
 
@@ -333,6 +339,15 @@ def build_pitch_plane(
         fore-aft inertia of the tall items is in part relieved by the truck's surge.
     geometry : CarriedGeometry, optional
         Builder heights of cab floor, seat and driver (default: the MuJoCo builder's).
+    coupling : "pin" or float
+        Trailers: ``"pin"`` (default) — the fifth wheel as a pin, its pitch (or bounce) eliminated
+        (:func:`truckride.modal.units.add_couplings`); a rate [N/m] >= 0 — a vertical spring
+        ``<trailer>_coupling`` between the frames instead (its soft limit: separate bodies).
+    air : {"slow", "zener"}
+        Air axles: ``"slow"`` (default) — the bags' slow-limit rate ``AxleParams.air_rate`` (bag
+        and reservoir at one pressure); ``"zener"`` — plus the linearised pipe as one first-order
+        state per axle (:func:`truckride.modal.bogies.with_air_zener`; the model then has no
+        builder: no ``with_damping``).
 
     Returns
     -------
@@ -346,16 +361,25 @@ def build_pitch_plane(
         ``<axle>_susp_defl`` [m] (compression +), ``<axle>_susp_rate`` [m/s],
         ``<axle>_tire_force`` [N] (dynamic, compression +), ``<axle>_axle_acc``; with a cargo
         body ``cargo_acc`` (its centre of mass), ``cargo_pitch_acc`` [rad/s²] and
-        ``cargo_mount<i>_defl`` [m] (mount pair i's compression +, front i = 0).
+        ``cargo_mount<i>_defl`` [m] (mount pair i's compression +, front i = 0). A trailer ``t``
+        adds ``t_frame_mid_acc``, ``t_frame_cg_acc``, ``t_frame_pitch_acc`` [rad/s²],
+        ``t_coupling_acc`` (its frame at the kingpin), ``t_coupling_force`` [N] (the kingpin's
+        load on the plate: the pin's multiplier, or the spring's force, with a coupling spring
+        also ``t_coupling_defl`` [m]); ``frame_<axle>_acc`` is on the axle's
+        own unit. A bogie ``<a1>_<a2>`` adds ``<a1>_<a2>_spring_defl`` [m], a walking beam's
+        ``<a1>_<a2>_beam_pitch`` [rad] (rear up +), an equaliser's ``<a1>_<a2>_rocker_angle``
+        [rad] and ``<axle>_leaf_defl`` [m]; its axles' ``<axle>_susp_defl`` is the damper's
+        stroke. Static loads, the couplings' too: :func:`truckride.modal.units.static_loads`.
 
     Raises
     ------
     InputError
-        Bad parameters or ``n_modes < 0``.
+        Bad parameters, ``n_modes < 0``, a bad ``coupling`` or ``air``, ``carried`` with
+        trailers (not modelled: the trailer's fore-aft carriage through the fifth wheel).
     """
     from truckride._validate import choice
     from truckride.modal.bogies import add_axles
-    from truckride.modal.units import add_couplings, add_unit_frame
+    from truckride.modal.units import add_couplings
 
     p = load_params(params)
     choice("air", air, AIR_MODELS)
@@ -371,8 +395,8 @@ def build_pitch_plane(
         body = _as_seated_body(body)
     L = p.frame.length
     sb = SystemBuilder()
-    lead = add_unit_frame(sb, p, LEAD_UNIT, n_modes, **mode_options)
-    modes, beam, sl = lead.modes, lead.beam, lead.dofs
+    lead = _unit_frame(sb, p, LEAD_UNIT, n_modes, mode_options)
+    modes, sl = lead.modes, lead.dofs
     nf = sl.stop
     frame_pt, frame_slope = lead.pt, lead.slope
 
@@ -390,7 +414,7 @@ def build_pitch_plane(
     # the trailers' frames, each pinned to the unit towing it (truckride.modal.units)
     frames = {LEAD_UNIT: lead}
     for t in p.trailers:
-        frames[t.name] = add_unit_frame(sb, p, t.name, n_modes, **mode_options)
+        frames[t.name] = _unit_frame(sb, p, t.name, n_modes, mode_options)
         rigid.append((frames[t.name].bounce, 1.0))
     # axles: single, bogies, air (truckride.modal.bogies)
     group_outputs = add_axles(sb, p, frames, rigid, force_inputs=force_inputs)
@@ -502,7 +526,9 @@ def build_pitch_plane(
         sb.output(f"{t.name}_frame_cg_acc", "acc", sb.unit(fr.bounce), unit="m/s^2")
         sb.output(f"{t.name}_frame_pitch_acc", "acc", sb.unit(f"{fr.prefix}frame_pitch"), unit="rad/s^2")
         sb.output(f"{t.name}_coupling_acc", "acc", fr.pt(t.coupling.x), unit="m/s^2")
-        if couplings[t.name] != "pin":
+        if couplings[t.name] == "pin":
+            sb.output(f"{t.name}_coupling_force", "constraint", f"{t.name}_coupling", unit="N")
+        else:
             sb.output(f"{t.name}_coupling_defl", "deflection", f"{t.name}_coupling", unit="m")
             sb.output(f"{t.name}_coupling_force", "force", f"{t.name}_coupling", unit="N")
     if p.body is not None:
@@ -562,6 +588,16 @@ def build_pitch_plane(
 
         model = with_air_zener(model)
     return model
+
+
+def _unit_frame(sb: SystemBuilder, p: VehicleParams, unit: str, n_modes: int, mode_options: dict):
+    """One unit's loaded frame modes (:func:`frame_modes` of its :func:`~truckride.modal.units.unit_view`)
+    added to ``sb`` (:func:`~truckride.modal.units.add_unit_frame`)."""
+    from truckride.modal.units import add_unit_frame, unit_view
+
+    view, x0 = unit_view(p, unit)
+    modes, beam = frame_modes(view, n_modes, **mode_options)
+    return add_unit_frame(sb, unit, x0, view.frame.length, modes, beam)
 
 
 def _add_cargo_body(sb: SystemBuilder, b, frame_pt, frame_slope, h_top: float, carried: bool, surge, rigid,

@@ -193,7 +193,9 @@ class SystemBuilder:
         self.force_inputs.append((name, (np.asarray(top, float), np.asarray(bottom, float))))
 
     def output(self, name: str, kind: str, *args, unit: str = "") -> None:
-        """Declare an output: ``kind`` in acc, disp, vel, deflection, rate, force."""
+        """Declare an output: ``kind`` in acc, disp, vel, deflection, rate, force, or
+        ``constraint`` (the force [N] of the constraint named ``args[0]``, :meth:`constrain`:
+        its Lagrange multiplier from the full equations of motion)."""
         if any(o[0] == name for o in self.outputs):
             raise InputError(f"output {name!r} defined twice")
         self.outputs.append((name, kind, args))
@@ -230,8 +232,9 @@ class SystemBuilder:
             T[e] = -np.linalg.solve(G[:, e], G[:, keep])
         return T, keep
 
-    def _assemble(self):
-        """Full ``M, K, C, E`` over every DOF (before any constraint is applied)."""
+    def assemble(self):
+        """``(M, K, C, E, inputs)`` over every DOF, before any constraint is applied (``M`` as
+        summed, not yet symmetrised; ``inputs`` the input names)."""
         n = self.n
         M = np.zeros((n, n))
         K = np.zeros((n, n))
@@ -264,14 +267,14 @@ class SystemBuilder:
         return M, K, C, E, inputs
 
     def constraint_forces(self, q_r, load) -> dict[str, float]:
-        """Force [N] each constraint carries at the reduced state ``q_r`` under the generalised
-        ``load`` (over the kept DOFs' full model: ``load`` over every DOF), statically.
+        """Static force [N] of each constraint at the state ``q_r`` (over the kept DOFs) under the
+        generalised ``load`` (over every DOF, eliminated ones too).
 
-        The full equations ``K q − f = Gᵀ λ`` at the eliminated DOFs give ``λ`` (``g`` of a pin
-        being ``w_trailer − w_towing`` at the coupling, ``λ`` is the force up on the trailer and
-        down on the towing unit).
+        The full equations ``K q − f = Gᵀ λ``, ``q = T q_r``, read at the eliminated DOFs give the
+        multipliers ``λ`` (for a pin whose row is ``w_trailer − w_towing`` at the coupling, ``λ``
+        is the force up on the trailer and down on the towing unit).
         """
-        M, K, C, E, _ = self._assemble()
+        M, K, C, E, _ = self.assemble()
         T, keep = self.reduction()
         e = [c[2] for c in self.constraints]
         G = np.array([self.pad(c[1]) for c in self.constraints]).reshape(len(e), self.n)
@@ -279,13 +282,31 @@ class SystemBuilder:
         lam = np.linalg.solve(G[:, e].T, res[e])
         return {c[0]: float(v) for c, v in zip(self.constraints, lam, strict=True)}
 
+    def _constraint_rows(self, name: str, full, Aq, Bq):
+        """(C row, D row) of constraint ``name``'s force: ``λ = S (M q̈ + C q̇ + K q − E u)_e``
+        over the full coordinates ``q = T q_r`` read at the eliminated DOFs ``e``
+        (``S = G_eᵀ⁻¹``), with ``q̈ = Aq x + Bq u`` the model's accelerations.  About static
+        equilibrium this is the force's change; it is the whole static force too where the
+        eliminated DOFs carry no weight (a trailer's pitch about its centre of mass)."""
+        names = [c[0] for c in self.constraints]
+        if name not in names:
+            raise InputError(f"unknown constraint {name!r}; available: {', '.join(names)}")
+        Mf, Kf, Cf, Ef, T = full
+        e = [c[2] for c in self.constraints]
+        G = np.array([self.pad(c[1]) for c in self.constraints]).reshape(len(e), self.n)
+        s = np.linalg.inv(G[:, e].T)[names.index(name)]
+        P = s @ (Mf @ T)[e]
+        c_row = P @ Aq + np.concatenate([s @ (Kf @ T)[e], s @ (Cf @ T)[e]])
+        d_row = P @ Bq - s @ Ef[e]
+        return c_row, d_row
+
     # -- assembly -------------------------------------------------------------------------
     def build(self, meta: dict | None = None) -> LinearModel:
-        M, K, C, E, inputs = self._assemble()
-        n_road = len(self.road_inputs)
+        M, K, C, E, inputs = self.assemble()
         m_in = len(inputs)
         if self.constraints:
             T, keep = self.reduction()
+            full = (0.5 * (M + M.T), K, C, E, T)  # for the constraint forces
             M, K, C, E = T.T @ M @ T, T.T @ K @ T, T.T @ C @ T, T.T @ E
             dofs = [self.dofs[i] for i in keep]
 
@@ -329,6 +350,8 @@ class SystemBuilder:
                     c_row[n:] += (e.c if kind == "force" else 1.0) * dv
                     if e.road is not None:
                         d_row[2 * e.road + 1] += e.c if kind == "force" else 1.0
+            elif kind == "constraint" and self.constraints:
+                c_row, d_row = self._constraint_rows(args[0], full, A[n:], B[n:])
             else:
                 raise InputError(f"unknown output kind {kind!r}")
             rows_C.append(c_row)

@@ -18,11 +18,13 @@ pin).  Here the pin is held **by elimination**: the constraint
 
     g·q = w_trailer(x_c) − w_towing(x_c) = 0                                            (1)
 
-is solved for the trailer's rigid bounce coordinate (its bounce shape is 1 along the frame), so
-the trailer keeps its pitch and bending coordinates and rides on the towing frame at the kingpin
+is solved for the trailer's rigid pitch coordinate (pitch about its loaded centre of mass x̄; its
+bounce instead where |x_c − x̄| < 5 % of its length), so the trailer keeps its centre-of-mass
+heave and bending coordinates and rides on the towing frame at the kingpin
 (:meth:`truckride.modal.system.SystemBuilder.constrain`: ``q = T q_r``, the model ``Tᵀ M T`` ...).
-The pin's load is the Lagrange multiplier of (1), recovered from the full equations
-(:func:`static_loads`).  ``coupling=k`` [N/m] replaces the pin by a vertical spring of rate ``k``
+The pin's load is the Lagrange multiplier of (1), recovered from the full equations: the output
+``<trailer>_coupling_force`` [N] (load on the plate +; the pitch coordinate carries no weight,
+so the static value is the static load) and :func:`static_loads`.  ``coupling=k`` [N/m] replaces the pin by a vertical spring of rate ``k``
 between the two frames (a compliant plate: its stiff limit is the pin, its soft limit two
 separate bodies).
 
@@ -109,22 +111,18 @@ def unit_view(params, unit: str):
     return SimpleNamespace(frame=t.frame, lumped=lumped, name=t.name), x0
 
 
-def add_unit_frame(sb, params, unit: str, n_modes: int, **mode_options) -> UnitFrame:
+def add_unit_frame(sb, unit: str, x0: float, length: float, modes, beam) -> UnitFrame:
     """Add unit ``unit``'s frame modes to ``sb`` (mass ``diag(m_n)``, stiffness ``diag(m_n ω_n²)``,
     Kelvin–Voigt damping ``τ K``, thesis eqs. 3.12–3.15 and 2.38) and return its :class:`UnitFrame`.
 
-    ``mode_options``: ``rayleigh``, ``structural_damping``, ``heights`` of
-    :func:`~truckride.modal.pitch_plane.frame_modes`.
+    ``modes, beam``: :func:`~truckride.modal.pitch_plane.frame_modes` of :func:`unit_view`'s view;
+    ``x0``, ``length``: the frame's front-end station and length [m].
     """
-    from truckride.modal.pitch_plane import frame_modes
-
-    view, x0 = unit_view(params, unit)
-    modes, beam = frame_modes(view, n_modes, **mode_options)
     prefix = "" if unit == LEAD_UNIT else f"{unit}_"
     names = [f"{prefix}frame_{n}" for n in modes.names]
     sl = sb.add_body(names, np.diag(modes.modal_mass), np.diag(modes.modal_stiffness),
                      np.diag(beam.mu_I * modes.modal_stiffness))
-    return UnitFrame(unit, prefix, float(x0), float(view.frame.length), modes, beam, sl)
+    return UnitFrame(unit, prefix, float(x0), float(length), modes, beam, sl)
 
 
 def add_couplings(sb, params, frames: dict, coupling="pin") -> dict:
@@ -159,10 +157,16 @@ def add_couplings(sb, params, frames: dict, coupling="pin") -> dict:
         xc = t.coupling.x
         tow, trl = frames[t.towed_by], frames[t.name]
         if rate is None:
-            sb.constrain(f"{t.name}_coupling", sb.pad(trl.pt(xc)) - sb.pad(tow.pt(xc)), trl.bounce)
+            g = sb.pad(trl.pt(xc)) - sb.pad(tow.pt(xc))
+            # eliminate the trailer's pitch (about its centre of mass: it carries no weight, so the
+            # pin's force read from the equations of motion is its whole static load too), or its
+            # bounce where the kingpin stands too near the centre of mass to carry the pitch
+            pitch = f"{trl.prefix}frame_{trl.modes.names[1]}"
+            use = pitch if abs(g[sb.dofs.index(pitch)]) > 0.05 * trl.length else trl.bounce
+            sb.constrain(f"{t.name}_coupling", g, use)
             out[t.name] = "pin"
         else:
-            sb.spring(f"{t.name}_coupling", tow.pt(xc), trl.pt(xc), rate, 0.0)
+            sb.spring(f"{t.name}_coupling", trl.pt(xc), tow.pt(xc), rate, 0.0)  # the trailer on top
             out[t.name] = rate
     return out
 
@@ -211,7 +215,7 @@ def static_loads(model, g: float = GRAVITY, *, unsprung_weight: bool = True) -> 
     if not unsprung_weight:
         for a in p.axles:
             r_full[sb.dofs.index(f"{a.name}_axle")] = 0.0
-    M, K, _, _, _ = sb._assemble()
+    M, K, _, _, _ = sb.assemble()
     M = 0.5 * (M + M.T)
     f_full = -g * M @ r_full
     if sb.constraints:

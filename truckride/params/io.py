@@ -422,7 +422,7 @@ def params_from_dict(data: dict, *, source: str = "<dict>") -> VehicleParams:
         missing key, wrong type, value out of range, position off the frame.
     """
     data = dict(_with_base(data, source, BUILTIN_SETS, "parameter file"))
-    _check_kind(data, "vehicle", source, "a vehicle parameter set (realistic, thesis or such a TOML file)")
+    _check_kind(data, "vehicle", source, f"a vehicle parameter set ({', '.join(BUILTIN_SETS)} or such a TOML file)")
     return dataclass_from_dict(VehicleParams, data, source=source)
 
 
@@ -471,6 +471,9 @@ def to_dict(obj) -> dict:
             continue
         if dataclasses.is_dataclass(v):
             out[f.name] = to_dict(v)
+            if f.name == "suspension" and getattr(obj, "is_air", False):
+                # an air axle's rate is derived from its bags: written out, it would refuse any change of them
+                out[f.name].pop("spring_rate", None)
         elif isinstance(v, tuple):
             out[f.name] = [to_dict(e) if dataclasses.is_dataclass(e) else e for e in v]
         else:

@@ -61,8 +61,8 @@ class SuspensionParams:
         (pre-sliding slope 2 F_c/β); only with ``friction_model = "fancher"``.
     """
 
-    spring_rate: float | None
     damping: float
+    spring_rate: float | None = None
     friction_force: float = 0.0
     leaf_length: float = 1.4
     anti_roll_rate: float = 0.0

@@ -15,7 +15,12 @@ and a route's segments (:mod:`truckride.experiments.route`) all judge a drive wi
   the largest leaf deflection from static; and the ISO 2631-5 daily dose of the seat, 2004 edition
   (:meth:`DriveEvaluation.shock_dose`) and 2018 edition (:meth:`DriveEvaluation.shock_dose_2018`, with
   the driver's body mass and sex, :func:`occupant_body`; both editions side by side:
-  :func:`iso2631_5_editions`).
+  :func:`iso2631_5_editions`);
+* per axle (:func:`axle_table`, ``drive --json``'s ``axles``): its unit and station, its static spring
+  load, the dynamic load coefficient of the axle's total tire force (Cebon's DLC: std / mean of the sum
+  over its corners), the suspension travel from static (min, max, rms over its corners) and the
+  contacts with its bump and rebound stops; and the vehicle (:func:`vehicle_summary`: name, mass with
+  the driver, units).
 
 Weightings of the body segments (ISO 2631-1:1997 Tables 1 and 2, clause 8.2.2, comfort of a seated
 person; :mod:`truckride.comfort.iso2631`):
@@ -39,7 +44,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = ["SEAT", "DRIVER_SEGMENTS", "SEGMENT_LOCATION", "DriveEvaluation", "evaluate_drive", "segment_channels",
-           "segment_location", "segment_weightings", "occupant_body", "iso2631_5_editions"]
+           "segment_location", "segment_weightings", "occupant_body", "iso2631_5_editions", "axle_table",
+           "axle_table_lines", "stop_contacts", "vehicle_summary"]
 
 #: Seat channels and their ISO 2631-1 axes.
 SEAT = {"seat_acc_x": "x", "seat_acc_y": "y", "seat_acc_z": "z"}
@@ -153,6 +159,12 @@ class DriveEvaluation:
         """Largest |leaf deflection from static| per corner [m]."""
         return {c: float(np.max(np.abs(self.ev[f"susp_{c}_defl"]))) for c in corners}
 
+    def axle_dlc(self, corners) -> float:
+        """Dynamic load coefficient of one axle [-]: std / mean of its total tire force, the sum of
+        ``tire_<c>_force`` over its ``corners`` (Cebon's definition of an axle's DLC)."""
+        f = np.sum([np.asarray(self.ev[f"tire_{c}_force"], float) for c in corners], axis=0)
+        return float(np.std(f) / np.mean(f))
+
     def shock_dose(self, **daily):
         """ISO 2631-5:2004 daily dose of the seat (:func:`truckride.comfort.iso2631_5.shock_dose`;
         ``daily``: its ``exposure_time`` [s] or ``repeats``)."""
@@ -172,6 +184,106 @@ class DriveEvaluation:
         ev = self.ev
         return shock_dose_2018(ev["seat_acc_x"], ev["seat_acc_y"], ev["seat_acc_z"], ev.fs, body_mass=body_mass,
                                sex=sex, start_age=start_age, years=years, days_per_year=days_per_year, **daily)
+
+
+def stop_contacts(defl, clearance: float, *, bump: bool = True) -> tuple[int, float]:
+    """Contacts of one corner with a stop: ``(count, share)``.
+
+    Parameters
+    ----------
+    defl : array_like
+        Suspension deflection from static, compression positive [m] (``susp_<corner>_defl``).
+    clearance : float
+        Travel from static to the stop [m] (``bump_clearance`` or ``rebound_clearance``, > 0).
+    bump : bool
+        True: the bump stop (``defl > clearance``); False: the rebound stop (``defl < -clearance``).
+
+    Returns
+    -------
+    count : int
+        Times the corner came onto the stop (a sample beyond the clearance after one inside it; a
+        record that starts on the stop counts once).
+    share : float
+        Share of the samples beyond the clearance [-].
+    """
+    d = np.asarray(defl, float)
+    on = d > clearance if bump else d < -clearance
+    if on.size == 0:
+        return 0, 0.0
+    count = int(on[0]) + int(np.count_nonzero(on[1:] & ~on[:-1]))
+    return count, float(np.mean(on))
+
+
+def axle_table(judged: DriveEvaluation, params, static_loads: dict, corners) -> list[dict]:
+    """One row per axle of a drive, front to rear: what ``drive --json`` reports as ``axles``.
+
+    Parameters
+    ----------
+    judged : DriveEvaluation
+        The evaluated span of the drive (its ``tire_<c>_force`` [N] and ``susp_<c>_defl`` [m]).
+    params : truckride.params.VehicleParams
+        The truck that ran (axle names, units, stations, stop clearances).
+    static_loads : dict
+        Static spring load of each axle by name [N]: the built truck's
+        :attr:`truckride.truck.builder.TruckSpec.static_loads` (the rigid-unit statics that set the
+        preloads).
+    corners : sequence of str
+        The drive's corners ``<axle>_<side>``.
+
+    Returns
+    -------
+    list of dict
+        ``name``, ``unit`` (``"lead"`` or the trailer's name), ``x`` [m] (station, rearward from the
+        lead frame's front), ``air`` (air-sprung), ``static_load_N`` [N] (spring load, ``static_loads``),
+        ``mean_tire_force_N`` [N] (mean of the axle's total tire force over the evaluated span, the
+        DLC's denominator), ``dlc`` [-] (:meth:`DriveEvaluation.axle_dlc`), ``travel_m`` = {``min``,
+        ``max``, ``rms``} [m] (deflection from static over its corners, compression positive),
+        ``bump_stop`` and ``rebound_stop`` = {``clearance_m``, ``contacts``, ``share``} (contacts
+        summed over its corners, the largest corner's share of samples on the stop).
+    """
+    rows = []
+    for a in params.axles:
+        cs = [c for c in corners if c.rsplit("_", 1)[0] == a.name]
+        if not cs:
+            continue
+        d = np.concatenate([np.asarray(judged.ev[f"susp_{c}_defl"], float) for c in cs])
+        f = np.sum([np.asarray(judged.ev[f"tire_{c}_force"], float) for c in cs], axis=0)
+        row = {"name": a.name, "unit": a.unit, "x": float(a.x), "air": bool(a.is_air),
+               "static_load_N": float(static_loads[a.name]) if a.name in static_loads else None,
+               "mean_tire_force_N": float(np.mean(f)), "dlc": judged.axle_dlc(cs),
+               "travel_m": {"min": float(d.min()), "max": float(d.max()), "rms": float(np.sqrt(np.mean(d ** 2)))}}
+        for key, clr, bump in (("bump_stop", a.suspension.bump_clearance, True),
+                               ("rebound_stop", a.suspension.rebound_clearance, False)):
+            hits = [stop_contacts(judged.ev[f"susp_{c}_defl"], clr, bump=bump) for c in cs]
+            row[key] = {"clearance_m": float(clr), "contacts": int(sum(n for n, _ in hits)),
+                        "share": float(max(sh for _, sh in hits))}
+        rows.append(row)
+    return rows
+
+
+def axle_table_lines(rows: list[dict]) -> list[str]:
+    """The text report's axle table: the rows of :func:`axle_table` (the ``--json`` numbers)."""
+    lines = ["per axle (static spring load; DLC = std/mean of the axle's tire force; travel from static, "
+             "compression +; stop contacts):",
+             f"  {'axle':10s} {'unit':12s} {'x [m]':>6s} {'static [kN]':>11s} {'DLC':>6s} "
+             f"{'travel min/max/rms [mm]':>24s} {'bump':>5s} {'rebound':>7s}"]
+    for r in rows:
+        t = r["travel_m"]
+        static = f"{r['static_load_N'] / 1e3:11.1f}" if r["static_load_N"] is not None else f"{'-':>11s}"
+        trav = f"{1e3 * t['min']:7.1f} /{1e3 * t['max']:6.1f} /{1e3 * t['rms']:5.1f}"
+        lines.append(f"  {r['name']:10s} {r['unit']:12s} {r['x']:6.2f} {static} {r['dlc']:6.3f} {trav:>24s} "
+                     f"{r['bump_stop']['contacts']:5d} {r['rebound_stop']['contacts']:7d}")
+    return lines
+
+
+def vehicle_summary(params, driver_mass: float | None = None) -> dict:
+    """``{"name", "mass_kg", "units"}`` of a drive's vehicle: its set's name, its gross mass with the
+    seated driver [kg] (``params.gross_mass`` + ``driver_mass``; None: the driver's ``total_mass``
+    from ``params.driver.build()``), and its units, the lead unit first (``params.unit_names``)."""
+    if driver_mass is None:
+        driver_mass = float(params.driver.build().total_mass)
+    return {"name": params.name, "mass_kg": float(params.gross_mass + driver_mass),
+            "units": list(params.unit_names)}
 
 
 def occupant_body(params) -> dict:

@@ -26,11 +26,14 @@ set added later joins by itself), 300-s drives at 60 km/h, seed 1:
   envelopes);
 * classes C and D with the skyhook controller (ideal dampers) on the default tire.
 
-That is 4·2 + 2 + 2 = 12 drives per set, about 6 min for both sets on 2 cores (a 300 s drive takes
+That is 4·2 + 2 + 2 = 12 drives per two-axle set, about 6 min for both on 2 cores (a 300 s drive takes
 10–25 s: the radial and cam tires cost most); a reduced matrix, not the full 4·2·3 factorial (a
 quarter of an hour): the tire model and ``tire_fx`` decide what excites the axles and are varied
 in full on the middle class, the class scales the amplitude (the ranges of the springs, stops and
-tire lift-off) and is varied on the default truck, the controller changes the damping.
+tire lift-off) and is varied on the default truck, the controller changes the damping.  The other
+layouts (:data:`FULL_MATRIX_SETS` names the two-axle sets) stand on the same tire models: their
+reduced matrix is class C with and without ``tire_fx``, class D, and the skyhook on class C (4
+drives), which exercises what they add — their linkages, air springs, units and couplings.
 
 a_w of a 20 s and a 300 s drive (full run, one row per set)
     The ISO 2631-1 a_w (Wk) of every vertical seat, driver, cab-floor and frame channel of a 20 s
@@ -74,6 +77,9 @@ TIRES = ("point", "patch", "cam", "radial")
 CONTROLLER = "skyhook"
 AW_CHANNELS = ("seat_acc_z", "driver_pelvis_acc_z", "driver_torso_acc_z", "driver_head_acc_z", "cab_floor_acc_z",
                "frame_front_acc_z", "frame_mid_acc_z", "frame_rear_acc_z")
+#: the two-axle sets, whose matrix varies every tire model; the other layouts (multi-axle rigids,
+#: tractor-semitrailers) run the reduced one: class C with and without F_x, class D, skyhook on C
+FULL_MATRIX_SETS = ("thesis", "realistic")
 REFERENCE = ("stationary Gaussian response of each channel's own statistical bandwidth B_e (Bendat & Piersol, "
              "Random Data, ch. 8: window mean square ~ chi2 with 2 B_e T dof); Mann-Kendall trend test (Mann 1945)")
 
@@ -116,7 +122,8 @@ def _summary(params: str, road: str, tire, tire_fx, controller, duration: float)
     ev = sim.run(plugin=plugin).after(RUN_IN)
     stat = acc_stationarity(ev)
     aw = {}
-    for ch in AW_CHANNELS:
+    # every axle's frame channel too (a layout's axles are its own: rear1, trailer2 ...)
+    for ch in dict.fromkeys(AW_CHANNELS + tuple(f"frame_{a.name}_acc_z" for a in p.axles)):
         if ch in ev:
             x = np.asarray(ev[ch], float)
             a_w = evaluate(x, ev.fs, axis="z", location="seat", spectrum=False).a_w
@@ -160,6 +167,11 @@ def check_quick(ctx):
 
 
 def _matrix(ctx, params):
+    if params not in FULL_MATRIX_SETS:
+        # another layout on the same tires: its own suspension, linkages and units decide what it adds
+        rows = [_window_row(ctx, params, "C", tire_fx=fx) for fx in (True, False)]
+        rows += [_window_row(ctx, params, "D"), _window_row(ctx, params, "C", controller=CONTROLLER)]
+        return rows
     rows = [_window_row(ctx, params, "C", tire=t, tire_fx=fx) for t in TIRES for fx in (True, False)]
     rows += [_window_row(ctx, params, road) for road in ("B", "D")]
     rows += [_window_row(ctx, params, road, controller=CONTROLLER) for road in ("C", "D")]
@@ -180,7 +192,7 @@ def _aw_check(params):
 
         _, _, long = _drive(params, "C", None, None, None, LONG_S)
         _, _, short = _drive(params, "C", None, None, None, SHORT_S)
-        chans = [c for c in AW_CHANNELS if c in long and c in short and long[c][0] > 0]
+        chans = [c for c in long if c in short and long[c][0] > 0]
         alpha = 0.01
         z = float(stats.norm.ppf(1 - alpha / (2 * len(chans))))
         t_s, t_l = SHORT_S - RUN_IN, LONG_S - RUN_IN

@@ -78,13 +78,12 @@ if available():
 
     import truckride.control.compiled as _cc
     import truckride.control.kernels as _ck
+    import truckride.suspension.air_spring as _as
     import truckride.truck.kernels as _tk
     from truckride._jit import refresh_cache
 
     # the kernel inlines the truck's per-step physics and calls the ECU kernel: numba's cache of this
     # module must follow their sources too
-    import truckride.suspension.air_spring as _as
-
     refresh_cache(__file__, [m.__file__ for m in (_tk, _ck, _cc, _as)] + [os.path.join(os.path.dirname(__file__),
                                                                                       "native.py")])
 
