@@ -61,6 +61,18 @@ def semitrailer(payload=20000.0, ei_factor=1.0, **trailer_axle):
                      lumped=tuple(m for m in p.lumped if m.name != "subframe"), name="semi")
 
 
+def b_double():
+    """The semitrailer towing a second 9 m semitrailer (10 t) kinged on its rear at 15.0 m, two axles."""
+    p = semitrailer()
+    t1 = p.trailers[0]
+    r = p.axles[-1]
+    pay = LumpedMass(name="pay2", mass=10000.0, x=19.0, length=8.0, pitch_inertia=10000.0 * 8.0**2 / 12, z=1.0)
+    t2 = TrailerParams(name="second", frame=dataclasses.replace(t1.frame, length=9.0), frame_start=14.0,
+                       coupling=CouplingParams(x=15.0), towed_by="semitrailer", lumped=(pay,))
+    ax = tuple(dataclasses.replace(r, name=f"second{i + 1}", x=x, unit="second") for i, x in enumerate((20.5, 21.85)))
+    return p.replace(trailers=(t1, t2), axles=p.axles + ax, name="b_double")
+
+
 def air_axle(a):
     """The axle with one default air spring per side instead of its leaf."""
     sus = dataclasses.replace(a.suspension, spring_rate=None, friction_force=0.0, friction_model="coulomb")
@@ -72,6 +84,7 @@ VEHICLES = {
     "walking_beam_offset": lambda: rigid_6x4(pivot_offset=0.2, beam_inertia=150.0),
     "equaliser": lambda: rigid_6x4("equaliser", rocker_arm_front=0.12, rocker_arm_rear=0.2, eye_fraction_front=0.45),
     "semitrailer": semitrailer,
+    "b_double": b_double,
     **{n: (lambda n=n: load_params(n)) for n in SHIPPED},
 }
 
@@ -245,18 +258,17 @@ def test_semitrailer_pinned_on_a_held_tractor_pitches_about_the_kingpin():
     """Tractor held, rigid trailer frame: the trailer is one pitch DOF about the kingpin on its
     axles' series leaf–tire rates, ω² = Σ k_i (x_i − x_c)² / (J_cg + m (x_c − x̄)²) (the axles
     taken massless: the Schur complement of the trailer's axle DOFs).  The pin eliminates the
-    trailer's pitch: its centre-of-mass heave z stays, θ = (z_c − z)/(x_c − x̄)."""
+    trailer's bounce: its pitch about the centre of mass stays, z = z_c − (x_c − x̄) θ."""
     p = semitrailer()
     m = build_pitch_plane(p, n_modes=0, driver=False, heights=False)
-    assert "semitrailer_frame_pitch" not in m.dofs and "semitrailer_frame_bounce" in m.dofs
+    assert "semitrailer_frame_bounce" not in m.dofs and "semitrailer_frame_pitch" in m.dofs
     K, M, names = _held(m, ["semitrailer_", "trailer"])
-    Kr, Mr = _condense(K, M, names, ["semitrailer_frame_bounce"])
+    Kr, Mr = _condense(K, M, names, ["semitrailer_frame_pitch"])
     mt, xg, J = _trailer_rigid(p)
     xc = p.trailers[0].coupling.x
-    d = xc - xg
     k_th = sum(_series(a) * (a.x - xc) ** 2 for a in tax_of(p))
-    assert Mr[0, 0] == pytest.approx((J + mt * d**2) / d**2, rel=1e-12)
-    assert Kr[0, 0] == pytest.approx(k_th / d**2, rel=1e-12)
+    assert Mr[0, 0] == pytest.approx(J + mt * (xc - xg) ** 2, rel=1e-12)
+    assert Kr[0, 0] == pytest.approx(k_th, rel=1e-12)
 
 
 def tax_of(p):
@@ -264,14 +276,17 @@ def tax_of(p):
 
 
 def test_kingpin_force_is_the_pins_multiplier():
-    """``semitrailer_coupling_force``: statically the load static_loads finds (the multiplier of
-    the eliminated pitch, which carries no weight), dynamically the force of a stiff plate spring
+    """``<trailer>_coupling_force``: statically the load static_loads finds (the multiplier of the
+    pin, both couplings of a B-double too), dynamically the force of a stiff plate spring
     (10¹⁰ N/m: its penalty error ~ 1e-4)."""
+    for q in (semitrailer(), b_double()):
+        pin = build_pitch_plane(q, n_modes=3)
+        y = pin.static_response(pin.gravity_load(GRAVITY))
+        for t in q.trailers:
+            assert y[f"{t.name}_coupling_force"] == pytest.approx(static_loads(pin).coupling_loads[t.name], rel=1e-9)
     p = semitrailer()
     pin = build_pitch_plane(p, n_modes=3)
-    y = pin.static_response(pin.gravity_load(GRAVITY))
     P = static_loads(pin).coupling_loads["semitrailer"]
-    assert y["semitrailer_coupling_force"] == pytest.approx(P, rel=1e-9)
     assert static_solution(p, 0.0).coupling_loads[0] > 0.8 * P > 0  # the flexible frames share a little
     stiff = build_pitch_plane(p, n_modes=3, coupling=1e10)
     f = [0.5, 1.5, 3.0, 8.0, 15.0]

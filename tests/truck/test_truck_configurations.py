@@ -9,8 +9,6 @@ walking beam's pitch frequency on its tires about a held pivot
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 from configurations import rigid_6x4, tire_loads, tractor_semitrailer

@@ -71,6 +71,24 @@ SEGMENTS = ("driver_pelvis_acc_z", "driver_torso_acc_z", "driver_head_acc_z", "c
             "frame_front_acc_z", "frame_mid_acc_z", "frame_rear_acc_z")
 
 
+def _kingpin_loads(sim):
+    """Static kingpin load of each trailer [N] (the rigid-unit statics the builder preloads with)."""
+    from truckride.params.statics import static_solution
+
+    if not sim.params.trailers:
+        return ()
+    return tuple(static_solution(sim.params, _driver_mass(sim)).coupling_loads)
+
+
+def stream_segments(params) -> tuple[str, ...]:
+    """The vertical channels a streamed drive judges beside the seat: :data:`SEGMENTS` for the two-axle
+    truck; another layout's frame channels over each of its axles (``frame_<axle>_acc_z``)."""
+    frames = ("frame_mid_acc_z",) + tuple(f"frame_{a.name}_acc_z" for a in params.axles)
+    if set(frames) == {"frame_front_acc_z", "frame_mid_acc_z", "frame_rear_acc_z"}:
+        return SEGMENTS
+    return SEGMENTS[:4] + frames
+
+
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "drive",
@@ -251,8 +269,11 @@ def run(args) -> dict:
     from truckride.truck.metrics import (
         axle_table,
         axle_table_lines,
+        bogie_table,
+        coupling_table,
         evaluate_drive,
         iso2631_5_editions,
+        linkage_lines,
         segment_weightings,
         vehicle_summary,
     )
@@ -316,6 +337,8 @@ def run(args) -> dict:
         "engine": sig.meta["engine"],
         "vehicle": vehicle_summary(sim.params, _driver_mass(sim)),
         "axles": axle_table(judged, sim.params, sim.truck_spec.static_loads, sim.corners),
+        "bogies": bogie_table(judged, sim.params, sim.truck_spec.static_loads),
+        "couplings": coupling_table(judged, sim.params, _kingpin_loads(sim)),
     }
     from truckride.range_checks import truck_range_warnings
 
@@ -382,6 +405,7 @@ def run(args) -> dict:
     v = result["vehicle"]
     lines.append(f"vehicle {v['name']}: {v['mass_kg'] / 1e3:.3f} t with the driver, units {', '.join(v['units'])}")
     lines += axle_table_lines(result["axles"])
+    lines += linkage_lines(result["bogies"], result["couplings"])
     if energy is not None:
         lines.append(f"energy: road input {energy['road_input_J']:.4g} J = dissipated {energy['dissipated_J']:.4g} J "
                      f"+ stored change {energy['stored_change_J']:.4g} J (balance error "
@@ -473,7 +497,8 @@ def _run_streamed(args) -> dict:
         out = begin_output_folder(args.out)
         record = out / "signals_10Hz.npy"
     progress = sys.stderr.isatty() and not getattr(args, "json", False)
-    res = drive_streamed(sim, plugin, run_in=args.run_in, segments=SEGMENTS, record=record, progress=progress)
+    res = drive_streamed(sim, plugin, run_in=args.run_in, segments=stream_segments(sim.params), record=record,
+                         progress=progress)
     av = total_value(list(res.seat))
     tc = sim.timestep_choice
     result = {

@@ -94,9 +94,11 @@ class VectorRide:
         self._ctrl, self._sd = b.bind("ctrl"), b.bind("sensordata")
         # the load-scaled tire springs follow each truck's vertical loads every period (TruckSetup.springs)
         self._lat = (b.bind("actuator_force"), b.bind("actuator_length"), b.bind("qpos")) if s0.load_scaled else None
-        # Fancher leaves: each truck's friction after every physics step (TruckSetup.leaves, begun by each reset)
-        self._ten = b.bind("ten_length") if s0.leaves is not None else None
-        self._qvel = b.bind("qvel") if s0.leaves is not None else None
+        # Fancher leaves and air springs: each truck's friction and gas after every physics step
+        # (TruckSetup.leaves and .air, begun by each reset)
+        stepped = s0.leaves is not None or getattr(s0, "air", None) is not None
+        self._ten = b.bind("ten_length") if stepped else None
+        self._qvel = b.bind("qvel") if stepped else None
         nc = len(self.corners)
         self._ctrl[:, s0.adr.sched_act] = self.U[:, 0]
         st = np.array([s.static_sensordata for s in self.setups])
@@ -173,7 +175,10 @@ class VectorRide:
                 for _ in range(s0.nsub):
                     self.batch.step(nstep=1)
                     for i, s in enumerate(self.setups):
-                        s.leaves.step(self._ten[i], ctrl[i], self._qvel[i])
+                        if s.leaves is not None:
+                            s.leaves.step(self._ten[i], ctrl[i], self._qvel[i])
+                        if s.air is not None:
+                            s.air.step(self._ten[i], ctrl[i], self._qvel[i])
             self.k += 1
             if self._lat is not None:
                 af, al, qp = self._lat

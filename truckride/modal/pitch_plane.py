@@ -340,7 +340,7 @@ def build_pitch_plane(
     geometry : CarriedGeometry, optional
         Builder heights of cab floor, seat and driver (default: the MuJoCo builder's).
     coupling : "pin" or float
-        Trailers: ``"pin"`` (default) — the fifth wheel as a pin, its pitch (or bounce) eliminated
+        Trailers: ``"pin"`` (default) — the fifth wheel as a pin, the trailer's bounce eliminated
         (:func:`truckride.modal.units.add_couplings`); a rate [N/m] >= 0 — a vertical spring
         ``<trailer>_coupling`` between the frames instead (its soft limit: separate bodies).
     air : {"slow", "zener"}

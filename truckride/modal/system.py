@@ -285,9 +285,9 @@ class SystemBuilder:
     def _constraint_rows(self, name: str, full, Aq, Bq):
         """(C row, D row) of constraint ``name``'s force: ``λ = S (M q̈ + C q̇ + K q − E u)_e``
         over the full coordinates ``q = T q_r`` read at the eliminated DOFs ``e``
-        (``S = G_eᵀ⁻¹``), with ``q̈ = Aq x + Bq u`` the model's accelerations.  About static
-        equilibrium this is the force's change; it is the whole static force too where the
-        eliminated DOFs carry no weight (a trailer's pitch about its centre of mass)."""
+        (``S = G_eᵀ⁻¹``), with ``q̈ = Aq x + Bq u`` the model's accelerations: the force's change
+        about static equilibrium.  At a static state (``K q = −g M r``, no velocity, no input) the
+        model's ``q̈ = g r`` makes ``M q̈ = −f``, so the row then reads the whole static force."""
         names = [c[0] for c in self.constraints]
         if name not in names:
             raise InputError(f"unknown constraint {name!r}; available: {', '.join(names)}")

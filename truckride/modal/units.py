@@ -18,15 +18,16 @@ pin).  Here the pin is held **by elimination**: the constraint
 
     g·q = w_trailer(x_c) − w_towing(x_c) = 0                                            (1)
 
-is solved for the trailer's rigid pitch coordinate (pitch about its loaded centre of mass x̄; its
-bounce instead where |x_c − x̄| < 5 % of its length), so the trailer keeps its centre-of-mass
-heave and bending coordinates and rides on the towing frame at the kingpin
-(:meth:`truckride.modal.system.SystemBuilder.constrain`: ``q = T q_r``, the model ``Tᵀ M T`` ...).
-The pin's load is the Lagrange multiplier of (1), recovered from the full equations: the output
-``<trailer>_coupling_force`` [N] (load on the plate +; the pitch coordinate carries no weight,
-so the static value is the static load) and :func:`static_loads`.  ``coupling=k`` [N/m] replaces the pin by a vertical spring of rate ``k``
-between the two frames (a compliant plate: its stiff limit is the pin, its soft limit two
-separate bodies).
+is solved for the trailer's rigid bounce coordinate (its bounce shape is 1 along the frame), so
+the trailer keeps its pitch (about its loaded centre of mass) and bending coordinates and rides on
+the towing frame at the kingpin (:meth:`truckride.modal.system.SystemBuilder.constrain`:
+``q = T q_r``, the model ``Tᵀ M T`` ...).  The pin's load is the Lagrange multiplier of (1),
+recovered from the full equations ``λ = (M q̈ + C q̇ + K q − E u)_e`` at the eliminated DOF: the
+output ``<trailer>_coupling_force`` [N] (load on the plate +; about static equilibrium; in
+:func:`~truckride.modal.pitch_plane.static_deflections` its static value, as the tire forces',
+since there ``q̈ = g r`` stands for the weight) and :func:`static_loads`.  ``coupling=k`` [N/m]
+replaces the pin by a vertical spring of rate ``k`` between the two frames (a compliant plate:
+its stiff limit is the pin, its soft limit two separate bodies).
 
 The coupling's roll stiffness acts out of this plane; its pitch friction moment is left out (a
 free pivot, linear model).
@@ -157,13 +158,8 @@ def add_couplings(sb, params, frames: dict, coupling="pin") -> dict:
         xc = t.coupling.x
         tow, trl = frames[t.towed_by], frames[t.name]
         if rate is None:
-            g = sb.pad(trl.pt(xc)) - sb.pad(tow.pt(xc))
-            # eliminate the trailer's pitch (about its centre of mass: it carries no weight, so the
-            # pin's force read from the equations of motion is its whole static load too), or its
-            # bounce where the kingpin stands too near the centre of mass to carry the pitch
-            pitch = f"{trl.prefix}frame_{trl.modes.names[1]}"
-            use = pitch if abs(g[sb.dofs.index(pitch)]) > 0.05 * trl.length else trl.bounce
-            sb.constrain(f"{t.name}_coupling", g, use)
+            # the trailer's bounce shape is 1 along its frame: eliminable wherever the kingpin is
+            sb.constrain(f"{t.name}_coupling", sb.pad(trl.pt(xc)) - sb.pad(tow.pt(xc)), trl.bounce)
             out[t.name] = "pin"
         else:
             sb.spring(f"{t.name}_coupling", trl.pt(xc), tow.pt(xc), rate, 0.0)  # the trailer on top

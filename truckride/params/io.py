@@ -42,6 +42,9 @@ import typing
 from pathlib import Path
 
 from truckride.errors import InputError
+from truckride.params.air_spring import AirSpringParams, LevellingValveParams
+from truckride.params.bogie import BogieParams
+from truckride.params.coupling import CouplingParams, TrailerParams
 from truckride.params.vehicle import (
     AxleParams,
     BodyParams,
@@ -55,9 +58,6 @@ from truckride.params.vehicle import (
     TireParams,
     VehicleParams,
 )
-from truckride.params.air_spring import AirSpringParams, LevellingValveParams
-from truckride.params.bogie import BogieParams
-from truckride.params.coupling import CouplingParams, TrailerParams
 
 __all__ = [
     "BUILTIN_SETS",

@@ -36,8 +36,8 @@ from truckride.params._checks import GRAVITY, MAX_ITEM_MASS
 from truckride.params.axle import LEAD_UNIT, AxleParams
 from truckride.params.body import BODY_KINDS, BodyParams, LumpedMass
 from truckride.params.bogie import BogieParams
-from truckride.params.coupling import CouplingParams, TrailerParams
 from truckride.params.cab import CAB_KINDS, CabParams
+from truckride.params.coupling import CouplingParams, TrailerParams
 from truckride.params.driver import DRIVER_MODELS, DriverParams
 from truckride.params.frame import FrameParams
 from truckride.params.quarter_car import QuarterCarParams

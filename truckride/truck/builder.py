@@ -59,10 +59,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from truckride.params.statics import static_axle_loads, static_solution, total_mass
-from truckride.params.vehicle import GRAVITY
+from truckride.params.vehicle import GRAVITY, LEAD_UNIT
 from truckride.truck.assets import load_base_spec
 from truckride.truck.options import BuildOptions, tire_fx_on
-from truckride.params.vehicle import LEAD_UNIT
 from truckride.truck.subsystems.axles import add_leaf, build_axle
 from truckride.truck.subsystems.bogies import BOGIE_BUILDERS, equaliser_leaf_length
 from truckride.truck.subsystems.cab import build_cab
@@ -73,7 +72,6 @@ from truckride.truck.subsystems.payload import build_cargo_body, build_payload
 from truckride.truck.subsystems.seat import build_seat
 from truckride.truck.subsystems.sensors import add_sensors
 from truckride.truck.subsystems.stops import add_leaf_stops, add_seat_stops
-from truckride.truck.subsystems.trailer import build_trailer
 from truckride.truck.subsystems.tires import (
     TIRE_FORCE_MAX,
     add_tire,
@@ -81,6 +79,7 @@ from truckride.truck.subsystems.tires import (
     add_tire_lateral,
     add_tire_slip,
 )
+from truckride.truck.subsystems.trailer import build_trailer
 
 __all__ = ["SIDES", "TIRE_FORCE_MAX", "TruckSpec", "build_truck_spec", "static_axle_loads", "corner_names"]
 
@@ -98,18 +97,18 @@ def suspension_builder(axle):
 
 
 def bogie_member(params, axle, options):
-    """The axle and the build options as its bogie builds it: ``(axle, options)``.
+    """The axle and the build options as its linkage builds it: ``(axle, options)``.
 
-    A bogie's axles are located in wind-up by the beam or their torque rods, not by their leaves:
-    they are built with the plain ``tendon`` leaf (no wind-up dof, whatever
-    ``BuildOptions.leaf_model``); an equaliser's member also gets the leaf length that puts its inner
-    eye on the rocker's end (:func:`~truckride.truck.subsystems.bogies.equaliser_leaf_length`).  An
-    axle outside a bogie is returned with the options unchanged."""
+    A bogie's axles are located in wind-up by the beam or their torque rods, an air axle by its
+    trailing arms, not by leaves: they are built with the plain ``tendon`` leaf (no wind-up dof,
+    whatever ``BuildOptions.leaf_model``); an equaliser's member also gets the leaf length that puts
+    its inner eye on the rocker's end (:func:`~truckride.truck.subsystems.bogies.equaliser_leaf_length`).
+    A single steel axle is returned with the options unchanged."""
     b = params.bogie_of(axle.name) if params.bogies else None
-    if b is None:
+    if b is None and not axle.is_air:
         return axle, options
     member = dataclasses.replace(options, leaf_model="tendon")
-    if b.kind != "equaliser":
+    if b is None or b.kind != "equaliser":
         return axle, member
     return dataclasses.replace(axle, suspension=dataclasses.replace(
         axle.suspension, leaf_length=equaliser_leaf_length(b))), member
@@ -243,7 +242,7 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
         frames[t.name] = build_trailer(spec, p, t, frames[t.towed_by], opt, lateral=p.lateral, coupling_load=Fc)
         build_payload(spec, frames[t.name].chain, t.lumped)
 
-    sites, corners, r_free, leaves = [], [], {}, []
+    sites, corners, r_free, leaves = [f"coupling_{t.name}_imu" for t in p.trailers], [], {}, []
     leaf_rate, leaf_rest, leaf_joints = {}, {}, {}
     axle_builds = []
     for a, W in zip(p.axles, loads, strict=True):

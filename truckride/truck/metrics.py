@@ -45,7 +45,8 @@ import numpy as np
 
 __all__ = ["SEAT", "DRIVER_SEGMENTS", "SEGMENT_LOCATION", "DriveEvaluation", "evaluate_drive", "segment_channels",
            "segment_location", "segment_weightings", "occupant_body", "iso2631_5_editions", "axle_table",
-           "axle_table_lines", "stop_contacts", "vehicle_summary"]
+           "axle_table_lines", "stop_contacts", "vehicle_summary", "bogie_table", "coupling_table",
+           "linkage_lines"]
 
 #: Seat channels and their ISO 2631-1 axes.
 SEAT = {"seat_acc_x": "x", "seat_acc_y": "y", "seat_acc_z": "z"}
@@ -284,6 +285,46 @@ def vehicle_summary(params, driver_mass: float | None = None) -> dict:
         driver_mass = float(params.driver.build().total_mass)
     return {"name": params.name, "mass_kg": float(params.gross_mass + driver_mass),
             "units": list(params.unit_names)}
+
+
+def bogie_table(judged: DriveEvaluation, params, static_loads: dict) -> dict:
+    """Per bogie (``<a1>_<a2>``) of a drive: its kind, axles and load-sharing coefficients on the road
+    and at rest (:func:`truckride.truck.bogie_metrics.bogie_load_sharing`, Davis & Bunker's eq. 6 of
+    :mod:`truckride.suspension.bogie`); what ``drive --json`` reports as ``bogies``.
+
+    ``static_loads``: each axle's static spring load [N] (:attr:`~truckride.truck.builder.TruckSpec.static_loads`);
+    the static coefficient is of the road loads, spring load plus the axle's own weight.
+    """
+    from truckride.params.vehicle import GRAVITY
+    from truckride.truck.bogie_metrics import bogie_load_sharing
+
+    road = {a.name: static_loads[a.name] + GRAVITY * a.unsprung_mass for a in params.axles}
+    return bogie_load_sharing(judged.ev.channels, params, road)
+
+
+def coupling_table(judged: DriveEvaluation, params, static_loads) -> list[dict]:
+    """One row per coupling of a drive: the trailer, the kingpin's station, its static load (rigid-unit
+    statics, ``static_loads`` in ``params.trailers`` order [N]) and, over the evaluated span, the mean,
+    least and largest kingpin load [N] and its dynamic load coefficient σ/mean (channel
+    ``coupling_<trailer>_force``); what ``drive --json`` reports as ``couplings``."""
+    rows = []
+    for t, f0 in zip(params.trailers, static_loads, strict=True):
+        f = np.asarray(judged.ev[f"coupling_{t.name}_force"], dtype=float)
+        rows.append({"trailer": t.name, "towed_by": t.towed_by, "kind": t.coupling.kind, "x": t.coupling.x,
+                     "static_load_N": float(f0), "mean_N": float(f.mean()), "min_N": float(f.min()),
+                     "max_N": float(f.max()), "dlc": float(f.std() / f.mean())})
+    return rows
+
+
+def linkage_lines(bogies: dict, couplings: list) -> list[str]:
+    """The text report's lines of the bogies' load sharing and the couplings' loads."""
+    lines = [f"bogie {b} ({r['kind'].replace('_', ' ')}): load-sharing coefficient "
+             f"{', '.join(f'{x:.3f}' for x in r['lsc'])} on the road (static "
+             f"{', '.join(f'{x:.3f}' for x in r['lsc_static'])})" for b, r in bogies.items()]
+    lines += [f"coupling {c['kind'].replace('_', ' ')} of {c['trailer']} at x = {c['x']:.2f} m: kingpin load "
+              f"{c['static_load_N'] / 1e3:.1f} kN static, {c['min_N'] / 1e3:.1f}–{c['max_N'] / 1e3:.1f} kN on the "
+              f"road (DLC {c['dlc']:.3f})" for c in couplings]
+    return lines
 
 
 def occupant_body(params) -> dict:

@@ -19,7 +19,10 @@ static value, i.e. the dynamic specific force; x fwd, y left, z up):
   along the road [m]; ``speed`` [m/s];
 * ``seat_travel`` seat-suspension travel from mid-ride (``seat_z``, the static design position;
   positive up) [m] — the end-stops sit at ± ``SeatParams.clearance`` of it — and ``seat_vel``
-  its rate [m/s].
+  its rate [m/s];
+* per trailer ``coupling_<trailer>_force``: the kingpin's vertical load on the towing unit [N]
+  (the fifth wheel's plate spring, :mod:`truckride.truck.subsystems.trailer`), and the kingpin's
+  accelerometer ``coupling_<trailer>_acc_{x,y,z}``.
 
 ``meta["engine"]`` names the engine that produced the run; ``meta["energy"]`` is the run's energy
 balance (:func:`truckride.truck.energy.energy_of_record`; a rolling truck's, ``energy=False`` skips it).
@@ -93,6 +96,7 @@ def channel_names(setup, *, leaf_force: bool = True) -> list[str]:
         names += [f"susp_{c}_defl", f"susp_{c}_vel", f"tire_{c}_force", f"damper_{c}_force", f"road_{c}",
                   f"hub_{c}_x"] + ([f"leaf_{c}_force"] if leaf_force else [])
     names += ["speed", "seat_travel", "seat_vel"]
+    names += [f"coupling_{t.name}_force" for t in setup.params.trailers]
     return names
 
 
@@ -141,6 +145,11 @@ def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: flo
     ch["speed"] = sd[:, setup.adr.speed_adr]
     ch["seat_travel"] = sd[:, setup.sensor_adr("seat_travel")].copy()
     ch["seat_vel"] = sd[:, setup.sensor_adr("seat_vel")].copy()
+    for tr in setup.params.trailers:
+        # the kingpin load, down on the towing unit: the fifth wheel's plate spring k (q_ref − q)
+        j = m.joint(f"{tr.name}_z")
+        k, q_ref = float(m.jnt_stiffness[j.id]), float(m.qpos_spring[j.qposadr[0]])
+        ch[f"coupling_{tr.name}_force"] = k * (q_ref - sd[:, setup.sensor_adr(f"coupling_{tr.name}_z")])
     units = {nm: _unit(nm) for nm in names}
     tc = setup.timestep_choice
     info = {"model": f"mujoco truck ({setup.params.name})", "speed_kmh": round(setup.speed * 3.6, 3),

@@ -7,7 +7,7 @@ own step.  Here whole blocks of periods run in one `numba <https://numba.pydata.
 (:func:`run_compiled_fleet`, the batch engine's, on threads without the GIL): ``mj_step`` called
 straight from ``libmujoco`` (:mod:`~truckride.truck.engines.native`: the same C function the
 Python binding calls, on the same ``mjModel``/``mjData``), the per-step physics of
-:mod:`truckride.truck.kernels` (Fancher leaves, load-scaled tire springs), the scheduled tire
+:mod:`truckride.truck.kernels` (Fancher leaves, air springs, load-scaled tire springs), the scheduled tire
 controls, the ECU kernel of :mod:`truckride.control.compiled` for every corner, and the sensors
 and ``qfrc_constraint`` recorded — in the Python loop's order, so the ``sensordata`` rows equal
 the loop's (bit for bit for the memoryless laws; the H∞ products to ~1e-11,

@@ -30,20 +30,14 @@ at the axle station, not at a leaf's eye and shackle.  ``s/2`` is half the rail 
 
 from __future__ import annotations
 
-import math
-
 from truckride.errors import InputError
 from truckride.flex_chassis.mjcf_frame import relative_vertical_coefs
-from truckride.truck.subsystems.axles import AXLE_PITCH_RADIUS, AxleBuild, LeafBuild
+from truckride.truck.subsystems.axles import AxleBuild, LeafBuild
 
-__all__ = ["add_air_spring", "BAG_RADIUS", "WINDUP_FREQUENCY"]
+__all__ = ["add_air_spring", "BAG_RADIUS"]
 
 #: [m] radius of the drawn bag (a picture only: 0.12 m ≈ a 0.045 m² effective area)
 BAG_RADIUS = 0.12
-#: [Hz] wind-up frequency of an air axle on its trailing arms where the build has a wind-up hinge
-#: (``leaf_model="sae3"`` gives every axle one): ESTIMATE, near the SAE leaf's 22.8 / 24.0 Hz on the
-#: realistic set (no trailing-arm wind-up data could be read); the hinge's rate is I_y (2π f)²
-WINDUP_FREQUENCY = 25.0
 
 
 def add_air_spring(spec, ab: AxleBuild, fb, options, side: str, sign: float) -> LeafBuild:
@@ -63,22 +57,14 @@ def add_air_spring(spec, ab: AxleBuild, fb, options, side: str, sign: float) -> 
     InputError
         The axle is not air-sprung, or its station lies off the frame.
 
-    With ``options.leaf_model == "sae3"`` the axle's wind-up hinge (added by
-    :func:`~truckride.truck.subsystems.axles.build_axle` for the steel leaf's links) gets the rate
-    of :data:`WINDUP_FREQUENCY`: the trailing arms hold the air axle in wind-up.
+    The builder builds an air axle with the ``tendon`` leaf options (no wind-up hinge: its trailing
+    arms locate it in wind-up; :func:`truckride.truck.builder.bogie_member`).
     """
     import mujoco
 
     a = ab.params
     if not getattr(a, "is_air", False):
         raise InputError(f"axle {a.name!r} has no air_spring; add_air_spring builds air-sprung axles only")
-    if options.leaf_model == "sae3" and side == "L":
-        # build_axle gave the axle a wind-up hinge for the SAE leaf's links; an air axle has no
-        # links: its trailing arms locate it in wind-up, a stiff joint here
-        wj = spec.joint(f"axle_{a.name}_windup")
-        if wj is not None:
-            iy = a.unsprung_mass * AXLE_PITCH_RADIUS ** 2
-            wj.stiffness = [iy * (2.0 * math.pi * WINDUP_FREQUENCY) ** 2, 0.0, 0.0]
     sus = a.suspension
     chain = fb.chain
     i = ab.segment
@@ -87,9 +73,9 @@ def add_air_spring(spec, ab: AxleBuild, fb, options, side: str, sign: float) -> 
     cn = f"{a.name}_{side}"
     k_side = 0.5 * a.air_rate
     rest = -0.5 * W / k_side
-    fr_len = fb.params.length
-    if not 0.0 <= a.x <= fr_len:
-        raise InputError(f"air spring of axle {a.name!r} stands at x = {a.x:g} m, off the frame [0, {fr_len:g}] m")
+    lo, hi = float(fb.edges[0]), float(fb.edges[-1])  # the unit's frame ends on the vehicle's station axis
+    if not lo - 1e-9 <= a.x <= hi + 1e-9:
+        raise InputError(f"air spring of axle {a.name!r} stands at x = {a.x:g} m, off the frame [{lo:g}, {hi:g}] m")
     # picture: a bag between the axle and the rail (drawing only; lean builds delete it)
     ab.body.add_geom(default=spec.find_default("leaf"), name=f"leaf_{cn}", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
                      pos=[0, sign * y, fb.ride / 2], size=[BAG_RADIUS, fb.ride / 4, 0])
