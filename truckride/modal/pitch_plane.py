@@ -514,6 +514,15 @@ def build_pitch_plane(
     sb.output("frame_mid_acc", "acc", frame_pt(L / 2), unit="m/s^2")
     sb.output("frame_seat_acc", "acc", frame_pt(p.seat.x), unit="m/s^2")
     for name, x in (frame_points or {}).items():
+        # a point named "<trailer>_..." lies on that trailer's frame, any other on the lead frame
+        unit = next((t.name for t in p.trailers if name.startswith(f"{t.name}_")), None)
+        if unit is not None:
+            fr = frames[unit]
+            if not fr.x0 - 1e-9 <= x <= fr.x0 + fr.length + 1e-9:
+                raise InputError(f"frame point {name!r} at x = {x:g} m is off the {unit} frame; allowed: "
+                                 f"[{fr.x0:g}, {fr.x0 + fr.length:g}] m")
+            sb.output(f"frame_{name}_acc", "acc", fr.pt(x), unit="m/s^2")
+            continue
         if not 0 <= x <= L:
             raise InputError(f"frame point {name!r} at x = {x:g} m is off the frame; allowed: [0, {L:g}] m")
         sb.output(f"frame_{name}_acc", "acc", frame_pt(x), unit="m/s^2")

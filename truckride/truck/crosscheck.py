@@ -64,7 +64,9 @@ def pitch_plane_equivalent(params, options=None, *, friction: bool = False, item
     # axle's wind-up, the seat's by 1 %: benchmarks/study_enveloping.py)
     opt = dataclasses.replace(options or BuildOptions(), tire_fx=False)
     if items_on_axis:
-        p = p.replace(lumped=tuple(dataclasses.replace(m, z=0.0, y=0.0) for m in p.lumped))
+        p = p.replace(lumped=tuple(dataclasses.replace(m, z=0.0, y=0.0) for m in p.lumped),
+                      trailers=tuple(dataclasses.replace(t, lumped=tuple(dataclasses.replace(m, z=0.0, y=0.0)
+                                                                         for m in t.lumped)) for t in p.trailers))
         if p.cab is not None:
             p = p.replace(cab=dataclasses.replace(p.cab, z=p.frame.rail_height / 2))
         if p.body is not None:  # the cargo body's centre of mass in its mount plane, as the cab's

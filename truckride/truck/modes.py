@@ -206,7 +206,6 @@ class EnergySplit:
         self._trailer_dofs = {g: (np.flatnonzero(kind == g), np.array([j.endswith("_bend") for j in joints]),
                                   np.array([j.endswith("_twist") for j in joints]))
                               for g in set(self._units.values()) if g.startswith("trailer ")}
-        self._diagM = np.diag(self.M).copy()
         self._bogies = bogie_groups(m)
         self._rigid = np.flatnonzero(kind == "body")
         self._bend, self._twist = kind == "frame bending", kind == "frame torsion"
@@ -276,14 +275,28 @@ class EnergySplit:
         return lab, share, s, self.body_shares(v)
 
     def _trailer_motion(self, group: str, v) -> str:
-        """``body``, ``bending`` or ``torsion``: which of the trailer's own dofs carries the most of the
-        mode's kinetic energy by the diagonal of M (a proxy, the trailer's rigid motion being its
-        coupling's hinges and the lead unit's motion)."""
+        """``body``, ``bending`` or ``torsion``: the trailer's kinetic energy split as the lead chassis'
+        is (:meth:`shares`), in the trailer's own mass metric: its deformation is the motion of its
+        frame hinges M-orthogonal to its rigid motion on the coupling's hinges, shared by bending and
+        torsion; the rest is its rigid motion (``body``)."""
         idx, bend, twist = self._trailer_dofs[group]
-        e = self._diagM * v * v
-        eb, et = float(e[idx][bend[idx]].sum()), float(e[idx][twist[idx]].sum())
-        er = float(e[idx].sum()) - eb - et
-        return max((("body", er), ("bending", eb), ("torsion", et)), key=lambda t: t[1])[0]
+        Mt = self.group_M[group]
+        rigid = np.array([i for i in idx if not (bend[i] or twist[i])], dtype=int)
+
+        def deform(u):
+            if rigid.size:
+                a = np.linalg.lstsq(Mt[np.ix_(rigid, rigid)], (Mt @ u)[rigid], rcond=None)[0]
+                u = u.copy()
+                u[rigid] -= a
+            return u
+
+        on = np.zeros(v.size, dtype=bool)
+        on[idx] = True
+        db, dt = deform(np.where(on & bend, v, 0.0)), deform(np.where(on & twist, v, 0.0))
+        dv = db + dt
+        e_tot = float(v @ Mt @ v)
+        eb, et = float(db @ Mt @ dv), float(dt @ Mt @ dv)
+        return max((("body", e_tot - eb - et), ("bending", eb), ("torsion", et)), key=lambda t: t[1])[0]
 
 
 def _static_truck(params, options, speed=None):
@@ -397,10 +410,15 @@ def truck_modes(params, options=None, f_max: float = 60.0, *, speed: float | Non
     return out
 
 
-def analytic_group(dof: str) -> str:
+def analytic_group(dof: str, trailers=()) -> str:
     """The motion group (:data:`LABELS`) of a pitch-plane model's DOF: ``frame_bounce``/``frame_pitch`` →
     ``body``, ``frame_bend<k>`` → ``frame bending``, ``<name>_axle`` → ``axle <name>``, ``cab_*`` → ``cab``,
-    ``seat_frame``/``cushion`` → ``seat``, ``driver_*`` → ``driver``, ``cargo_*`` → ``cargo``."""
+    ``seat_frame``/``cushion`` → ``seat``, ``driver_*`` → ``driver``, ``cargo_*`` → ``cargo``; a trailer's
+    (name in ``trailers``) ``<trailer>_frame_bend<k>`` → ``trailer <trailer> bending`` and its other frame
+    DOFs → ``trailer <trailer> body``, as :class:`EnergySplit` labels the MuJoCo trailer."""
+    for t in trailers:
+        if dof.startswith(f"{t}_frame_"):
+            return f"trailer {t} {'bending' if '_bend' in dof else 'body'}"
     if dof in ("frame_bounce", "frame_pitch", "surge"):
         return "body"
     if dof.startswith("frame_bend"):
@@ -458,10 +476,14 @@ class ModePair:
 
 
 def _shared_points(p):
-    """Names and stations of the shared vertical coordinates: frame stations, axles, cab floor at the
-    seat station, seat frame, cushion and driver segments."""
+    """Names and stations of the shared frame coordinates: :data:`FRAME_POINTS` stations on the lead
+    frame (``p<k>``) and on each trailer's (``<trailer>_p<k>``)."""
     L = p.frame.length
-    return [(f"p{k}", L * k / (FRAME_POINTS - 1)) for k in range(FRAME_POINTS)]
+    pts = [(f"p{k}", L * k / (FRAME_POINTS - 1)) for k in range(FRAME_POINTS)]
+    for t in p.trailers:
+        pts += [(f"{t.name}_p{k}", t.frame_start + t.frame.length * k / (FRAME_POINTS - 1))
+                for k in range(FRAME_POINTS)]
+    return pts
 
 
 def compare_with_pitch_plane(params, options=None, *, n_frame_modes: int = 6, f_max: float = 30.0,
@@ -505,7 +527,9 @@ def compare_with_pitch_plane(params, options=None, *, n_frame_modes: int = 6, f_
 
     p = load_params(params)
     pts = _shared_points(p)
-    model = build_pitch_plane(p, n_frame_modes, frame_points={n: x for n, x in pts})
+    # a trailer on the fifth wheel's plate spring, as the MuJoCo builder hitches it (not a rigid pin)
+    kw = {"coupling": p.trailers[0].coupling.vertical_stiffness} if p.trailers else {}
+    model = build_pitch_plane(p, n_frame_modes, frame_points={n: x for n, x in pts}, **kw)
     names = [f"frame_{n}_acc" for n, _ in pts] + [f"{a.name}_axle_acc" for a in p.axles]
     if p.cab is not None:
         names.append("cab_floor_acc")
@@ -523,8 +547,9 @@ def compare_with_pitch_plane(params, options=None, *, n_frame_modes: int = 6, f_
         e = V[:, k] * (model.M @ V[:, k])  # kinetic energy per DOF (sums to vᵀMv)
         ana_dof.append(model.dofs[int(np.argmax(e))])
         g = {}
+        trailers = [t.name for t in p.trailers]
         for dof, x in zip(model.dofs, e, strict=True):
-            g[analytic_group(dof)] = g.get(analytic_group(dof), 0.0) + x
+            g[analytic_group(dof, trailers)] = g.get(analytic_group(dof, trailers), 0.0) + x
         ana_lab.append(max(g, key=g.get))
 
     ts, m, d, free = _static_truck(p, options)
@@ -532,18 +557,26 @@ def compare_with_pitch_plane(params, options=None, *, n_frame_modes: int = 6, f_
     split = EnergySplit(m, d)
     x0 = float(d.xpos[m.body("frame_seg00").id][0])  # world x of the frame front
 
-    def seg_body(station):
-        return m.body(f"frame_seg{segment_at(ts.edges, station):02d}").id
+    def frame_of(name):
+        """(body prefix, segment edges, world x and z of the frame front, half rail spacing) of the
+        frame a shared point lies on: a trailer's for ``<trailer>_p<k>``, else the lead's."""
+        for t in p.trailers:
+            if name.startswith(f"{t.name}_"):
+                fb = ts.frames[t.name]
+                front = d.xpos[m.body(f"{t.name}_seg00").id]
+                return t.name, fb.edges, float(front[0]) + float(fb.edges[0]), float(front[2]), \
+                    t.frame.rail_spacing / 2
+        return "frame", ts.edges, x0, z_frame, p.frame.rail_spacing / 2
 
     # rows of J_z: frame centreline points (x = x_front − station) and the rails beside them
     z_frame = float(d.xpos[m.body("frame_seg00").id][2])
     rows, rows_l, rows_r = [], [], []
-    s_half = p.frame.rail_spacing / 2
-    for _, st in pts:
-        b = seg_body(st)
-        rows.append(point_jacobian(m, d, b, [x0 - st, 0.0, z_frame])[0])
-        rows_l.append(point_jacobian(m, d, b, [x0 - st, s_half, z_frame])[0])
-        rows_r.append(point_jacobian(m, d, b, [x0 - st, -s_half, z_frame])[0])
+    for name, st in pts:
+        pre, edges, xf, zf, s_half = frame_of(name)
+        b = m.body(f"{pre}_seg{segment_at(edges, st):02d}").id
+        rows.append(point_jacobian(m, d, b, [xf - st, 0.0, zf])[0])
+        rows_l.append(point_jacobian(m, d, b, [xf - st, s_half, zf])[0])
+        rows_r.append(point_jacobian(m, d, b, [xf - st, -s_half, zf])[0])
     for a in p.axles:
         b = m.body(f"axle_{a.name}").id
         rows.append(point_jacobian(m, d, b, d.xpos[b])[0])

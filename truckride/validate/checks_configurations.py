@@ -184,3 +184,170 @@ def load_sharing(ctx):
                       "air suspensions (their worst axles; not a tolerance here: a model road and a model "
                       "linkage, no measurement of these trucks)."))
     return out
+
+
+#: modes, MuJoCo vs the modal twin on like physics: (analytic label prefix, tolerance, why)
+MODE_RULES = (
+    ("axle", 0.01, "an axle's hop on its tire: the same masses and rates in both"),
+    ("seat", 0.01, "the seat suspension: the same rates"),
+    ("trailer", 0.02, "the trailer's pitch and bounce on the kingpin and its axles, its first bending modes"),
+    ("body", 0.05, "the lead unit's heave and pitch: MuJoCo's kingpin stands above the tractor's frame "
+                   "axis and its leaves load the frame at eye and shackle"),
+    ("frame bending", 0.06, "the modal beam keeps 6 modes and loads the frame at the axle stations "
+                            "(tests/truck/test_truck_modes.py: the two-axle truck's rule)"),
+)
+MODE_F_MAX = 30.0
+MODE_MAC = 0.99
+#: measured mode gaps explained (not loosened), by (layout, pitch-plane DOF)
+MODE_NOTES = {
+    ("rigid-6x4", "rear2_axle"): "The walking beam's pitch: MuJoCo 8.54 Hz is 1.5 % above the beam on its tires "
+                                 "about a held pivot (walking_beam_pitch row of this group); the modal twin's "
+                                 "equals that closed form to 1e-12 (tests/modal/test_modal_configurations.py). "
+                                 "MuJoCo's segmented frame takes part in the beam's mode at the pivot, the modal "
+                                 "twin's 6-mode beam hardly does.",
+    ("tractor-semitrailer", "frame_bend1"): "The tractor frame's first bending: in MuJoCo the kingpin stands "
+                                            "dz = 0.24 m above the tractor frame's axis (a level semitrailer), so "
+                                            "the frame's local rotation drags the 24 t semitrailer fore-aft (the "
+                                            "tall-item effect of tests/truck/test_truck_modes.py); the modal twin "
+                                            "has no fore-aft trailer. Measured with dz = 0: 16.71 vs 19.89 Hz "
+                                            "(−16 %) and the tractor's bounce −1.65 %; the rest is not traced.",
+    ("tractor-semitrailer", "frame_bounce"): "As frame_bend1: with the kingpin on the tractor frame's axis "
+                                             "(dz = 0) the tractor's bounce is −1.65 %.",
+    ("tractor-semitrailer", "semitrailer_frame_bend3"): "The semitrailer's third bending mode mixes in MuJoCo "
+                                                        "with the front axle's hop and the tractor's modes "
+                                                        "(22.15 Hz: 59 % front axle); the frequency agrees "
+                                                        "(−0.1 %), the shape's MAC cannot.",
+}
+
+
+def _mode_rule(label: str):
+    for pre, tol, why in MODE_RULES:
+        if label.startswith(pre):
+            return tol, why
+    return None
+
+
+@check("configurations", "configurations: modes of the MuJoCo layouts vs the modal twin (like physics)",
+       kind="consistency")
+def modes_vs_modal(ctx):
+    """Per layout: the pitch-plane modes below 30 Hz paired with the MuJoCo truck's (MAC and labels,
+    :func:`truckride.truck.modes.compare_with_pitch_plane`) on the pitch-plane model's physics.
+
+    The occupant's modes are left to the ``occupant`` group (MuJoCo vs its twin, 2e-8): their fore-aft
+    and pitch shapes are not seen by the vertical shared coordinates (MAC 0.75–0.86 on the realistic
+    truck as well)."""
+    from truckride.params import load_params
+    from truckride.truck.crosscheck import pitch_plane_equivalent
+    from truckride.truck.modes import compare_with_pitch_plane
+
+    out = []
+    for name in LAYOUTS:
+        pairs = compare_with_pitch_plane(*pitch_plane_equivalent(load_params(name)), f_max=MODE_F_MAX)
+        for pr in pairs:
+            rule = _mode_rule(pr.analytic_label)
+            if rule is None or pr.analytic_dof.startswith(("cab", "driver")):
+                continue  # the cab modes: the two-axle truck's rule is "at least one within 3 %" (below)
+            tol, why = rule
+            ok = pr.mujoco_hz == pr.mujoco_hz and abs(pr.error) <= tol and pr.mac >= MODE_MAC
+            out.append(ctx.result(
+                f"{name}: {pr.analytic_dof} ({pr.analytic_label}) {pr.analytic_hz:.2f} Hz vs MuJoCo "
+                f"{pr.mujoco_hz:.2f} Hz ({pr.mujoco_label}), MAC {pr.mac:.3f}",
+                100 * pr.error if pr.error == pr.error else "unmatched",
+                f"|error| <= {100 * tol:g} % at MAC >= {MODE_MAC}", "pitch-plane modal twin (truckride.modal)", ok,
+                unit="%", details=pr.to_dict(), notes=MODE_NOTES.get((name, pr.analytic_dof), why)))
+        cab = [pr for pr in pairs if pr.analytic_dof.startswith("cab")]
+        best = min(cab, key=lambda pr: abs(pr.error) if pr.error == pr.error else 9.0) if cab else None
+        if best is not None:
+            out.append(ctx.result(
+                f"{name}: cab modes, the closest ({best.analytic_dof} {best.analytic_hz:.2f} vs {best.mujoco_hz:.2f} Hz)",
+                100 * best.error, "at least one within 3 % at MAC >= 0.95", "pitch-plane modal twin",
+                abs(best.error) <= 0.03 and best.mac >= 0.95, unit="%",
+                details={pr.analytic_dof: pr.to_dict() for pr in cab},
+                notes="The two-axle truck's rule (tests/truck/test_truck_modes.py): the modal cab's mounts are a "
+                      "simpler representation than MuJoCo's four mounts on the flexible frame."))
+    return out
+
+
+#: a_w, MuJoCo vs the modal twin on one single-track road: (channel kind, tolerance), the pitch_plane
+#: group's and tests/truck/test_truck_crosscheck.py's rules
+AW_TOLERANCE = {"seat": 0.05, "head": 0.05, "cab": 0.05, "frame": 0.10, "axle": 0.05, "coupling": 0.10}
+
+
+def _aw_pairs(p):
+    pairs = [("seat_acc_z", "seat_acc", "seat"), ("driver_head_acc_z", "driver_head_acc", "head"),
+             ("cab_floor_acc_z", "cab_floor_acc", "cab"), ("frame_mid_acc_z", "frame_mid_acc", "frame")]
+    pairs += [(f"frame_{a.name}_acc_z", f"frame_{a.name}_acc", "frame") for a in p.axles]
+    pairs += [(f"axle_{a.name}_acc_z", f"{a.name}_axle_acc", "axle") for a in p.axles]
+    pairs += [(f"coupling_{t.name}_acc_z", f"{t.name}_coupling_acc", "coupling") for t in p.trailers]
+    return pairs
+
+
+def compare_layout_ride(name: str, road_class: str = "C", speed: float = 60 / 3.6, duration: float = 30.0,
+                        seed: int = 3) -> dict:
+    """a_w (Wk) [m/s²] of the matched MuJoCo layout and its modal twin on the MuJoCo run's own road under
+    each axle: ``{channel: (mujoco, modal, kind)}`` (:data:`AW_TOLERANCE` kinds)."""
+    import dataclasses
+
+    from truckride.comfort import rms, weight
+    from truckride.modal import build_pitch_plane, simulate_zoh
+    from truckride.params import load_params
+    from truckride.terrain import generate_road
+    from truckride.truck.options import BuildOptions
+    from truckride.truck.simulate import TruckSimulation
+    from truckride.validate.checks_pitch_plane import matched_params
+
+    p = matched_params(load_params(name))
+    p = p.replace(trailers=tuple(dataclasses.replace(t, lumped=tuple(dataclasses.replace(m, z=0.0) for m in t.lumped))
+                                 for t in p.trailers))
+    road = generate_road(road_class, length=speed * duration + p.length + 20.0, dx=0.05, seed=seed,
+                         coherence="single")
+    s = TruckSimulation(p, road, speed=speed, duration=duration, options=BuildOptions(tire_fx=False)).run()
+    if p.trailers:
+        # the modal trailer is hitched as MuJoCo's (the plate spring) with the bags' pipe flow; its cab
+        # and seat are not carried at their heights (no fore-aft trailer in the modal model)
+        model = build_pitch_plane(p, n_modes=6, coupling=p.trailers[0].coupling.vertical_stiffness, air="zener")
+    else:
+        model = build_pitch_plane(p, n_modes=6, carried=True, fore_aft="servo")
+    U = np.zeros((s.t.size, len(model.inputs)))
+    for i, ax in enumerate(model.meta["axles"]):
+        z = s[f"road_{ax}_L"] - s[f"road_{ax}_L"][0]
+        U[:, 2 * i] = z
+        U[:, 2 * i + 1] = np.gradient(z, 1.0 / s.fs)
+    pairs = _aw_pairs(p)
+    sm = simulate_zoh(model, s.t, U, outputs=[b for _, b, _ in pairs])
+    k = s.t >= RUN_IN
+    return {a: (float(rms(weight(s[a][k], s.fs, "Wk"))), float(rms(weight(sm[b][k], s.fs, "Wk"))), kind)
+            for a, b, kind in pairs}
+
+
+#: measured gaps explained (not loosened): channel kind -> note, per layout
+AW_NOTES = {
+    ("rigid-6x4", "seat"): "The realistic truck's matched pitch_plane row measures the same gap with this occupant "
+                           "(−5.1 % at class C 60 km/h; the 7-DOF driver −2.4 %): ~1 % is the light cushion's step "
+                           "error at 1 ms, the rest is not traced (docs/validation, group pitch_plane).",
+    ("tractor-semitrailer", "seat"): "The modal tractor–semitrailer carries no cab and seat at their heights "
+                                     "(build_pitch_plane refuses carried=True with a trailer: no fore-aft trailer "
+                                     "motion through the fifth wheel). On the rigid-6x4 that costs −10.6 % at the "
+                                     "seat (carried: −5.4 %), the size of this gap.",
+    ("tractor-semitrailer", "head"): "As the seat row: the cab and seat are not carried at their heights in the "
+                                     "articulated modal model (rigid-6x4 uncarried: −10.8 %, carried: −4.1 %).",
+}
+
+
+@check("configurations", "configurations: a_w of the MuJoCo layouts vs the modal twin, single-track class C road",
+       kind="consistency")
+def ride_vs_modal(ctx):
+    """Per layout: seat, head, cab floor, frame over every axle and mid-frame, every axle and the
+    kingpin, a_w (Wk) of the matched MuJoCo truck vs its modal twin on the same road (class C, 60 km/h, 30 s)."""
+    out = []
+    for name in LAYOUTS:
+        res = compare_layout_ride(name)
+        for ch, (a, b, kind) in res.items():
+            tol = AW_TOLERANCE[kind]
+            e = a / b - 1.0
+            out.append(ctx.result(
+                f"{name}, class C, 60 km/h, 30 s: a_w {ch} = {a:.3f} m/s²", 100 * e, f"|difference| <= {100 * tol:g} %",
+                f"modal twin, same road: {b:.3f} m/s²", abs(e) <= tol, unit="%", details={"mujoco": a, "modal": b},
+                notes=AW_NOTES.get((name, kind), "The pitch_plane group's tolerance for this kind of channel "
+                                                 "(5 % body and axles, 10 % frame points).")))
+    return out
