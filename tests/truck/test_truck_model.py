@@ -53,7 +53,7 @@ def test_rough_road_run_is_warning_free_and_bit_identical():
 
 
 def test_asset_files_compile_and_hold_the_static_keyframe():
-    for f in ("truck.xml", "scene_demo_road.xml"):
+    for f in ("truck.xml", "scene_demo_road.xml", "rigid_6x4.xml", "tractor_semitrailer.xml"):
         m = mujoco.MjModel.from_xml_path(str(ASSET_DIR / f))
         d = mujoco.MjData(m)
         mujoco.mj_resetDataKeyframe(m, d, m.key("static").id)
@@ -62,9 +62,12 @@ def test_asset_files_compile_and_hold_the_static_keyframe():
         assert np.max(np.abs(d.qvel)) < 1e-4  # it stays at rest: the keyframe is the equilibrium
 
 
-def test_checked_in_truck_xml_is_the_builders():
-    m_file = mujoco.MjModel.from_xml_path(str(ASSET_DIR / "truck.xml"))
-    m_new = build_truck_spec(load_params("realistic")).compile()
+@pytest.mark.parametrize("name", ["realistic", "rigid-6x4", "tractor-semitrailer"])
+def test_checked_in_truck_xml_is_the_builders(name):
+    from truckride.truck.export import LAYOUT_FILES
+
+    m_file = mujoco.MjModel.from_xml_path(str(ASSET_DIR / LAYOUT_FILES[name]))
+    m_new = build_truck_spec(load_params(name)).compile()
     assert (m_file.nbody, m_file.nv, m_file.nu, m_file.ntendon, m_file.nsensor) == (
         m_new.nbody, m_new.nv, m_new.nu, m_new.ntendon, m_new.nsensor)
     # MjSpec.to_xml writes 6 significant digits
