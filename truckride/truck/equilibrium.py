@@ -8,7 +8,9 @@ twist, axles, cab, seat and driver are solved so that the smooth generalised for
 on every dof but the driven ``truck_x`` (constraint forces — leaf friction — excluded, so the
 leaves start in their friction-free elastic position).  Newton's step uses ``K = −∂f/∂q`` by
 central differences; the tire controls are refreshed from the road under the hubs before each
-evaluation (the hubs move with pitch).
+evaluation (the hubs move with pitch).  ``K`` is refreshed every fourth step; where that
+quasi-Newton iteration diverges (a long combination whose many axles stand on a rough road's start:
+``K`` changes fast), the solve starts again from the same state with a fresh ``K`` every step.
 """
 
 from __future__ import annotations
@@ -31,6 +33,10 @@ class EquilibriumResult:
     residual: float
 
 
+#: [m, rad] a Newton step beyond this in any dof is divergence (the static solve moves millimetres)
+MAX_STEP = 0.5
+
+
 def solve_equilibrium(m, d, free_dofs, update_ctrl=None, *, tol: float = 1e-3, max_iter: int = 30,
                       eps: float = 1e-6) -> EquilibriumResult:
     """Move ``d.qpos`` on ``free_dofs`` to the static equilibrium (eq. 1), in place.
@@ -50,6 +56,25 @@ def solve_equilibrium(m, d, free_dofs, update_ctrl=None, *, tol: float = 1e-3, m
     UnstableSimulationError
         No equilibrium found (e.g. a tire lifted off under its static load).
     """
+    # the state a restart begins from: controls may be set from the forces of the last evaluation
+    start = (d.qpos.copy(), d.ctrl.copy(), d.actuator_force.copy())
+    try:
+        out = _newton(m, d, free_dofs, update_ctrl, tol=tol, max_iter=max_iter, eps=eps, refresh=4)
+        if np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.ctrl)):
+            return out
+    except (UnstableSimulationError, np.linalg.LinAlgError):
+        pass
+    # the quasi-Newton iteration (K refreshed every 4th step) can diverge where the road under many
+    # axles makes K change fast (a long combination on a rough road's start): start again with a
+    # fresh K at every step
+    d.qpos[:], d.ctrl[:], d.actuator_force[:] = start
+    d.warning.number[:] = 0  # the diverged attempt's warnings are not the run's
+    d.warning.lastinfo[:] = 0
+    return _newton(m, d, free_dofs, update_ctrl, tol=tol, max_iter=max_iter, eps=eps, refresh=1)
+
+
+def _newton(m, d, free_dofs, update_ctrl, *, tol, max_iter, eps, refresh) -> EquilibriumResult:
+    """Newton's method on eq. 1 with ``K`` refreshed every ``refresh`` steps (module docstring)."""
     import mujoco
 
     free = np.asarray(free_dofs, dtype=int)
@@ -64,10 +89,12 @@ def solve_equilibrium(m, d, free_dofs, update_ctrl=None, *, tol: float = 1e-3, m
         res = float(np.max(np.abs(f[free])))
         if res < tol:
             return EquilibriumResult(it - 1, res)
-        if K is None or it % 4 == 0:
+        if K is None or it % refresh == 0:
             K = stiffness_matrix(m, d, free, eps)
         dq = np.zeros(m.nv)
         dq[free] = np.linalg.solve(K, f[free])
+        if not np.max(np.abs(dq)) < MAX_STEP:  # diverging (or NaN): stop before MuJoCo sees it
+            raise UnstableSimulationError(f"Newton step of {np.max(np.abs(dq)):.3g} m or rad: diverging")
         mujoco.mj_integratePos(m, d.qpos, dq, 1.0)
     raise UnstableSimulationError(
         f"no static equilibrium after {max_iter} Newton steps (residual {res:.3g}); "
