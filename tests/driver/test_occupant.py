@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 from truckride.driver.anthropometry import body_size, segments
-from truckride.driver.occupant import ELEMENTS, POSTURES, OccupantParams, build_occupant, static_support_loads
+from truckride.driver.occupant import (
+    ELEMENTS,
+    POSTURES,
+    OccupantParams,
+    build_occupant,
+    static_support_loads,
+)
 from truckride.driver.occupant_twin import (
     forward_kinematics,
     occupant_frf,

@@ -124,3 +124,27 @@ def test_walking_beam_drive_class_c_without_range_warnings():
     # judged as the drive command judges it: after its 2 s run-in
     assert truck_range_warnings(sig.after(2.0), sim.params) == []
     assert all(np.all(np.isfinite(v)) for v in sig.channels.values())
+
+
+def test_semitrailer_equilibrium_on_a_rough_road_start(monkeypatch):
+    """The shipped 16 m combination whose five axles stand on a class D road's start (seed 1, the
+    stationarity group's drive): the quasi-Newton static solve (K every 4th step) diverges there; the
+    restart with a fresh K every step converges, and the diverged attempt leaves no MuJoCo warning
+    behind (truckride.truck.equilibrium)."""
+    import truckride.truck.equilibrium as eq
+    from truckride.truck.drive import drive_simulation
+
+    tries = []
+    newton = eq._newton
+
+    def counted(*a, **k):
+        tries.append(k["refresh"])
+        return newton(*a, **k)
+
+    monkeypatch.setattr(eq, "_newton", counted)
+    sim, _ = drive_simulation("tractor-semitrailer", road="D", speed_kmh=60.0, duration=300.0, seed=1)
+    s = sim.setup if hasattr(sim, "setup") else sim
+    res = s.reset()
+    assert tries[-2:] == [4, 1]  # the case this test is for: the reset's first attempt diverged
+    assert res.residual < 1e-3
+    assert not np.any(s.data.warning.number)

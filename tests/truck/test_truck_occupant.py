@@ -6,7 +6,7 @@ import pytest
 
 from truckride.driver.occupant import OccupantParams, static_support_loads
 from truckride.driver.occupant_twin import occupant_matrices
-from truckride.params import GRAVITY, load_params
+from truckride.params import load_params
 from truckride.truck.occupant_rig import occupant_rig
 from truckride.truck.subsystems.occupant import tendon_coefficients
 

@@ -10,9 +10,8 @@ stick–slip switches: seat z a_w at 1 ms −0.50 % of 0.25 ms on class C at 60 
 has 0.6 % — halving the step for 0.3 % would double the cost of every drive (issue 9).
 """
 
-from pathlib import Path
-
 import dataclasses
+from pathlib import Path
 
 import pytest
 

@@ -421,13 +421,13 @@ def build_occupant(size, posture: str = "lap", rates: dict | None = None) -> Occ
         return (tuple(float(x) for x in a), tuple(float(x) for x in bb), float(r))
 
     s = size.stature_m / 1.741
-    O = np.zeros(3)
+    origin = np.zeros(3)
     bodies = [
-        Body("pelvis", "seat", (0.0, 0.0, 0.0), m_p, rel(c_p, O), J_p,
+        Body("pelvis", "seat", (0.0, 0.0, 0.0), m_p, rel(c_p, origin), J_p,
              (Joint("pelvis_x", "slide", X), Joint("pelvis_y", "slide", Y), Joint("pelvis_z", "slide", Z),
               Joint("pelvis_pitch", "hinge", Y), Joint("pelvis_roll", "hinge", X)),
-             (cap(rel(hip, O), rel(lumbar, O), 0.12 * s),)),
-        Body("trunk", "pelvis", rel(lumbar, O), m_t, rel(c_t, lumbar), J_t,
+             (cap(rel(hip, origin), rel(lumbar, origin), 0.12 * s),)),
+        Body("trunk", "pelvis", rel(lumbar, origin), m_t, rel(c_t, lumbar), J_t,
              (Joint("lumbar_pitch", "hinge", Y), Joint("lumbar_roll", "hinge", X),
               Joint("lumbar_axial", "slide", tuple(float(x) for x in u))),
              (cap((0, 0, 0), rel(c7, lumbar), 0.14 * s),)),
@@ -436,7 +436,7 @@ def build_occupant(size, posture: str = "lap", rates: dict | None = None) -> Occ
         Body("head", "trunk", rel(c7, lumbar), head.mass, rel(head_com, c7), J_h,
              (Joint("neck_pitch", "hinge", Y), Joint("neck_roll", "hinge", X)),
              (cap((0, 0, 0.02 * s), rel(head_com + 0.03 * s * np.array(Z), c7), 0.095 * s),)),
-        Body("thighs", "pelvis", rel(hip, O), 2 * th.mass, rel(thigh_com, hip), J_th,
+        Body("thighs", "pelvis", rel(hip, origin), 2 * th.mass, rel(thigh_com, hip), J_th,
              (Joint("hip", "hinge", Y),), (cap((0, 0, 0), rel(knee, hip), 0.075 * s),)),
         Body("legs", "thighs", rel(knee, hip), m_l, rel(c_l, knee), J_l,
              (Joint("knee", "hinge", Y),),
@@ -474,7 +474,7 @@ def build_occupant(size, posture: str = "lap", rates: dict | None = None) -> Occ
         elements.append(E("hand_wheel_x", support="wheel", body="forearms", point=rel(hand_point, elbow), direction=X))
         elements.append(E("hand_wheel_z", support="wheel", body="forearms", point=rel(hand_point, elbow), direction=Z))
 
-    sites = {"pelvis": ("pelvis", rel(c_p, O)), "torso": ("trunk", rel(c_t, lumbar)), "head": ("head", rel(head_com, c7))}
+    sites = {"pelvis": ("pelvis", rel(c_p, origin)), "torso": ("trunk", rel(c_t, lumbar)), "head": ("head", rel(head_com, c7))}
     label = getattr(size, "label", "") or f"{size.mass_kg:g} kg, {size.stature_m:g} m {size.sex}"
     m_total = sum(bd.mass for bd in bodies)
     return Occupant(bodies=tuple(bodies), elements=tuple(elements), sites=sites, size=size, posture=posture,

@@ -66,7 +66,12 @@ FIT_FILE = Path(__file__).resolve().parents[1] / "data" / "occupant_fit.json"
 def reference_occupant(rates: dict | None = None):
     """The occupant the fit is made on: the reference body, posture ``lap``."""
     from truckride.driver.anthropometry import body_size
-    from truckride.driver.occupant import REFERENCE_MASS, REFERENCE_RATES, REFERENCE_STATURE, build_occupant
+    from truckride.driver.occupant import (
+        REFERENCE_MASS,
+        REFERENCE_RATES,
+        REFERENCE_STATURE,
+        build_occupant,
+    )
 
     size = body_size(body_mass=REFERENCE_MASS, stature=REFERENCE_STATURE, sex="male")
     return build_occupant(size, "lap", {**REFERENCE_RATES, **(rates or {})})

@@ -118,7 +118,7 @@ def add_occupant(sb, plane: OccupantPlane, *, cushion, seat_frame, floor, carrie
         top = occ_vec(a)
         bottom = np.zeros(sb.n) if support == "internal" else share * sb.pad(bases[support])
         sb.spring(f"driver_{name}", top, bottom, k, c)
-    for m, h, jx, iyy, jw, x, jz in plane.bodies if seat_levers is not None else ():
+    for m, h, _jx, _iyy, _jw, x, jz in plane.bodies if seat_levers is not None else ():
         # a segment x ahead of the cushion point sinks by x·θ when what carries the seat pitches
         # by θ (the last lever's rotation): kinetic energy ½ m (J_z ṗ − x θ̇)²
         r_rot = sb.pad(np.asarray(seat_levers(height + h)[-1][0], float))

@@ -55,8 +55,8 @@ def _add_bodies(spec, parent, occupant, pos, cls):
         body.explicitinertial = True
         body.mass = float(b.mass)
         body.ipos = [float(x) for x in b.com]
-        I = np.asarray(b.inertia, float)
-        body.fullinertia = [I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]
+        inertia = np.asarray(b.inertia, float)
+        body.fullinertia = [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]]
         for j in b.joints:
             jt = body.add_joint(default=cls, name=PREFIX + j.name,
                                 type=J.mjJNT_HINGE if j.kind == "hinge" else J.mjJNT_SLIDE,
