@@ -33,8 +33,10 @@ class EquilibriumResult:
     residual: float
 
 
-#: [m, rad] a Newton step beyond this in any dof is divergence (the static solve moves millimetres)
-MAX_STEP = 0.5
+#: [m, rad] a Newton step beyond this in any dof is divergence: the static solve moves millimetres on a
+#: smooth road and up to ~0.7 m or rad from the drawn geometry onto a class H road's start
+#: (tests/core/test_range_checks.py); a diverging one grows by orders of magnitude per step
+MAX_STEP = 20.0
 
 
 def solve_equilibrium(m, d, free_dofs, update_ctrl=None, *, tol: float = 1e-3, max_iter: int = 30,
