@@ -18,8 +18,7 @@ next to its dof count, axles and units.  Thread CPU time, interleaved repetition
 import sys
 import time
 
-import mujoco
-import numpy as np
+from bench_truck import bare_c
 
 from truckride.params import load_params
 from truckride.terrain import generate_road, to_heightfield
@@ -28,20 +27,6 @@ from truckride.truck.simulate import TruckSimulation
 
 V = 80 / 3.6
 LAYOUTS = ("realistic", "rigid-6x4", "tractor-semitrailer")
-
-
-def bare_c(sim):
-    """Closure: rollout of the compiled truck from equilibrium with its controls held (no road)."""
-    from mujoco import rollout
-
-    sim.reset()
-    m, d = sim.model, sim.data
-    n = int(round(sim.duration / m.opt.timestep))
-    st = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_FULLPHYSICS))
-    mujoco.mj_getState(m, d, st, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    ctrl = np.repeat(d.ctrl[None, :], n, axis=0)
-    scratch = mujoco.MjData(m)
-    return lambda: rollout.rollout(m, scratch, st, ctrl)
 
 
 def main(T=10.0, repeat=5):

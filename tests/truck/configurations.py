@@ -21,9 +21,9 @@ def rigid_6x4(kind: str = "walking_beam", **bogie):
 
 
 def tractor_semitrailer(ei_factor: float = 5.0):
-    """The realistic truck as a 4x2 tractor (no body, no subframe) with a 13.6 m semitrailer, 20 t
-    spread payload, kingpin at x = 4.4 m (the 5 m wheelbase's fifth wheel 0.6 m ahead of the rear
-    axle... here 2.0 m behind the front axle's 1.4 m station plus 1 m) and three single axles."""
+    """The realistic truck as a 4x2 tractor (no body, no subframe) with a 13.6 m semitrailer (its
+    frame ``ei_factor`` times the realistic frame's EI), a 20 t spread payload, the kingpin at
+    x = 4.4 m (2.0 m ahead of the tractor's rear axle at 6.4 m) and three single axles."""
     p = load_params("realistic")
     f, r = p.axles
     fr = dc.replace(p.frame, length=13.6, mass=1800.0, EI=ei_factor * p.frame.EI, GJ=2 * p.frame.GJ)

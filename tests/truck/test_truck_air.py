@@ -38,20 +38,7 @@ def _setup(params, **kw):
 def _bag_force(s, dx, h):
     """The rear corners' bag force [N] after moving axle_rear_z by ``dx`` from equilibrium and
     stepping the gas law once over ``h`` (qvel 0: the tendon lengths as MuJoCo computes them)."""
-    m = s.model
-    d = mujoco.MjData(m)
-    d.qpos[:] = s.data.qpos
-    d.qpos[m.joint("axle_rear_z").qposadr[0]] += dx
-    mujoco.mj_kinematics(m, d)
-    mujoco.mj_comPos(m, d)
-    mujoco.mj_tendon(m, d)
-    a = s.air
-    L0, F0, gas, _, _ = a.state
-    x, u, ctrl = np.zeros(a.size), np.zeros(a.size), np.zeros(m.nu)
-    compiled(air_springs)(d.ten_length, np.zeros(m.nv), a.lcoef, h, a.ten_ids, L0, a.k, F0, gas.copy(), a.P, a.pairs,
-                          ctrl, a.act, x, u)
-    np.testing.assert_allclose(x, dx, rtol=1e-12, atol=1e-15)  # the tendon is the bag's compression
-    return F0 + a.k * x - u  # the tendon spring + the bag motor, pushing apart: the gas force
+    return _pair_forces(s, {"axle_rear_z": dx}, h, expect_x=dx)
 
 
 @pytest.mark.parametrize("slope", [0.0, 0.02])
@@ -194,9 +181,10 @@ def test_air_axle_is_built_on_the_axle_station():
         add_air_spring(None, SimpleNamespace(params=params.axles[0]), None, None, "L", 1.0)
 
 
-def _pair_forces(s, moves, h):
+def _pair_forces(s, moves, h, expect_x=None):
     """The air corners' bag forces after moving the joints ``moves`` {joint: dq} from equilibrium
-    and one gas step over ``h`` (qvel 0)."""
+    and one gas step over ``h`` (qvel 0); ``expect_x``: the compression every corner's tendon must
+    read [m] (the tendon is the bag's compression)."""
     m = s.model
     d = mujoco.MjData(m)
     d.qpos[:] = s.data.qpos
@@ -210,7 +198,9 @@ def _pair_forces(s, moves, h):
     x, u, ctrl = np.zeros(a.size), np.zeros(a.size), np.zeros(m.nu)
     compiled(air_springs)(d.ten_length, np.zeros(m.nv), a.lcoef, h, a.ten_ids, L0, a.k, F0, gas.copy(), a.P, a.pairs,
                           ctrl, a.act, x, u)
-    return F0 + a.k * x - u
+    if expect_x is not None:
+        np.testing.assert_allclose(x, expect_x, rtol=1e-12, atol=1e-15)
+    return F0 + a.k * x - u  # the tendon spring + the bag motor, pushing apart: the gas force
 
 
 def test_air_bogie_shares_one_pressure():

@@ -71,15 +71,6 @@ SEGMENTS = ("driver_pelvis_acc_z", "driver_torso_acc_z", "driver_head_acc_z", "c
             "frame_front_acc_z", "frame_mid_acc_z", "frame_rear_acc_z")
 
 
-def _kingpin_loads(sim):
-    """Static kingpin load of each trailer [N] (the rigid-unit statics the builder preloads with)."""
-    from truckride.params.statics import static_solution
-
-    if not sim.params.trailers:
-        return ()
-    return tuple(static_solution(sim.params, _driver_mass(sim)).coupling_loads)
-
-
 def stream_segments(params) -> tuple[str, ...]:
     """The vertical channels a streamed drive judges beside the seat: :data:`SEGMENTS` for the two-axle
     truck; another layout's frame channels over each of its axles (``frame_<axle>_acc_z``)."""
@@ -338,7 +329,7 @@ def run(args) -> dict:
         "vehicle": vehicle_summary(sim.params, _driver_mass(sim)),
         "axles": axle_table(judged, sim.params, sim.truck_spec.static_loads, sim.corners),
         "bogies": bogie_table(judged, sim.params, sim.truck_spec.static_loads),
-        "couplings": coupling_table(judged, sim.params, _kingpin_loads(sim)),
+        "couplings": coupling_table(judged, sim.params, sim.truck_spec.coupling_loads),
     }
     from truckride.range_checks import truck_range_warnings
 

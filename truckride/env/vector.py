@@ -175,10 +175,9 @@ class VectorRide:
                 for _ in range(s0.nsub):
                     self.batch.step(nstep=1)
                     for i, s in enumerate(self.setups):
-                        if s.leaves is not None:
-                            s.leaves.step(self._ten[i], ctrl[i], self._qvel[i])
-                        if s.air is not None:
-                            s.air.step(self._ten[i], ctrl[i], self._qvel[i])
+                        for c in (s.leaves, s.air):
+                            if c is not None:
+                                c.step(self._ten[i], ctrl[i], self._qvel[i])
             self.k += 1
             if self._lat is not None:
                 af, al, qp = self._lat

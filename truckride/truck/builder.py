@@ -154,6 +154,8 @@ class TruckSpec:
         Per unit name (``"lead"``, the trailers') its :class:`~truckride.truck.subsystems.frame.FrameBuild`.
     bogies : list
         The :class:`~truckride.truck.subsystems.bogies.BogieBuild` of each bogie.
+    coupling_loads : dict
+        Estimated static kingpin load [N] by trailer name (the plate springs' preloads).
     leaf_joints : dict
         ``sae3`` only: per corner the joint rate ``k_theta`` [N·m/rad], ``link`` length l [m]
         and the joint tendons' ``rest`` angles (ψ_A, ψ_B) [rad].
@@ -175,6 +177,7 @@ class TruckSpec:
     leaf_joints: dict = field(default_factory=dict)
     frames: dict = field(default_factory=dict)
     bogies: list = field(default_factory=list)
+    coupling_loads: dict = field(default_factory=dict)
 
     def compile(self):
         """``spec.compile()``: a :class:`mujoco.MjModel`."""
@@ -235,8 +238,10 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
     # the driver's mass enters the static loads that set every preload
     drv = driver_model(p) if driver else None
     driver_mass = drv.total_mass if drv is not None else 0.0
-    loads = static_axle_loads(p, driver_mass)
-    kingpin = static_solution(p, driver_mass).coupling_loads if p.trailers else ()
+    if p.trailers or p.bogies:
+        loads, kingpin = static_solution(p, driver_mass)
+    else:
+        loads, kingpin = static_axle_loads(p, driver_mass), ()
     frames = {LEAD_UNIT: fb}
     for t, Fc in zip(p.trailers, kingpin, strict=True):  # each behind its towing unit, its payload on its frame
         frames[t.name] = build_trailer(spec, p, t, frames[t.towed_by], opt, lateral=p.lateral, coupling_load=Fc)
@@ -264,8 +269,7 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
             r_free[tire.corner] = tire.free_radius
     by_name = {ab.name: ab for ab in axle_builds}
     bogies = [BOGIE_BUILDERS[b.kind](spec, b, (by_name[b.axles[0]], by_name[b.axles[1]]),
-                                     frames[by_name[b.axles[0]].params.unit],
-                                     dataclasses.replace(opt, leaf_model="tendon")) for b in p.bogies]
+                                     frames[by_name[b.axles[0]].params.unit], opt) for b in p.bogies]
     sites.append(add_mid_frame_imu(spec, fb))
 
     seat_load = (p.seat.mass + p.seat.cushion_mass + driver_mass) * GRAVITY
@@ -303,6 +307,7 @@ def build_truck_spec(params, options: BuildOptions | None = None, *, x_start: fl
             spec.delete(g)
     return TruckSpec(spec=spec, params=p, options=opt, edges=fb.edges, corners=corners, tire_free_radius=r_free,
                      static_loads={a.name: float(W) for a, W in zip(p.axles, loads, strict=True)},
+                     coupling_loads={t.name: float(F) for t, F in zip(p.trailers, kingpin, strict=True)},
                      leaf_rate=leaf_rate, leaf_rest=leaf_rest, leaf_joints=leaf_joints,
                      sensor_sites=sites, driver=drv, bend_joints=list(fb.chain.bend_joints),
                      twist_joints=list(fb.chain.twist_joints), frames=frames, bogies=bogies)

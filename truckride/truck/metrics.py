@@ -304,11 +304,12 @@ def bogie_table(judged: DriveEvaluation, params, static_loads: dict) -> dict:
 
 def coupling_table(judged: DriveEvaluation, params, static_loads) -> list[dict]:
     """One row per coupling of a drive: the trailer, the kingpin's station, its static load (rigid-unit
-    statics, ``static_loads`` in ``params.trailers`` order [N]) and, over the evaluated span, the mean,
-    least and largest kingpin load [N] and its dynamic load coefficient σ/mean (channel
-    ``coupling_<trailer>_force``); what ``drive --json`` reports as ``couplings``."""
+    statics, ``static_loads`` by trailer name [N]: :attr:`~truckride.truck.builder.TruckSpec.coupling_loads`)
+    and, over the evaluated span, the mean, least and largest kingpin load [N] and its dynamic load
+    coefficient σ/mean (channel ``coupling_<trailer>_force``); what ``drive --json`` reports as ``couplings``."""
     rows = []
-    for t, f0 in zip(params.trailers, static_loads, strict=True):
+    for t in params.trailers:
+        f0 = static_loads[t.name]
         f = np.asarray(judged.ev[f"coupling_{t.name}_force"], dtype=float)
         rows.append({"trailer": t.name, "towed_by": t.towed_by, "kind": t.coupling.kind, "x": t.coupling.x,
                      "static_load_N": float(f0), "mean_N": float(f.mean()), "min_N": float(f.min()),

@@ -122,6 +122,15 @@ def body_group(body: str) -> str:
     return _part_group(body)
 
 
+def _deformation(M, rigid, u):
+    """``u`` less its rigid part: its M-orthogonal projection on the dofs ``rigid`` (the motion those
+    dofs alone would carry) taken off, so that what is left is M-orthogonal to the rigid motion."""
+    a = np.linalg.lstsq(M[np.ix_(rigid, rigid)], (M @ u)[rigid], rcond=None)[0]
+    u = u.copy()
+    u[rigid] -= a
+    return u
+
+
 def unit_groups(m) -> dict[int, str]:
     """Body id → ``trailer <name>`` for every body of a trailer's chassis (its frame segments, the items
     welded to them: the subtree of its ``hitch_<name>`` body, axles and rockers excepted)."""
@@ -227,10 +236,7 @@ class EnergySplit:
         if np.ndim(Mc):
             # chassis motion = rigid part (M_c-orthogonal projection on the root dofs) + deformation
             def deform(u):
-                a = np.linalg.lstsq(Mc[np.ix_(R, R)], (Mc @ u)[R], rcond=None)[0]
-                u = u.copy()
-                u[R] -= a
-                return u
+                return _deformation(Mc, R, u)
 
             db, dt = deform(np.where(self._bend, v, 0.0)), deform(np.where(self._twist, v, 0.0))
             dv = db + dt
@@ -284,11 +290,7 @@ class EnergySplit:
         rigid = np.array([i for i in idx if not (bend[i] or twist[i])], dtype=int)
 
         def deform(u):
-            if rigid.size:
-                a = np.linalg.lstsq(Mt[np.ix_(rigid, rigid)], (Mt @ u)[rigid], rcond=None)[0]
-                u = u.copy()
-                u[rigid] -= a
-            return u
+            return _deformation(Mt, rigid, u) if rigid.size else u
 
         on = np.zeros(v.size, dtype=bool)
         on[idx] = True
@@ -549,7 +551,8 @@ def compare_with_pitch_plane(params, options=None, *, n_frame_modes: int = 6, f_
         g = {}
         trailers = [t.name for t in p.trailers]
         for dof, x in zip(model.dofs, e, strict=True):
-            g[analytic_group(dof, trailers)] = g.get(analytic_group(dof, trailers), 0.0) + x
+            grp = analytic_group(dof, trailers)
+            g[grp] = g.get(grp, 0.0) + x
         ana_lab.append(max(g, key=g.get))
 
     ts, m, d, free = _static_truck(p, options)

@@ -38,6 +38,7 @@ from truckride._validate import positive
 from truckride.errors import InputError
 from truckride.signals import Signals
 from truckride.truck.addresses import site_channel
+from truckride.truck.subsystems.trailer import coupling_load
 
 __all__ = ["RunRecord", "channel_names", "to_signals", "resample", "concat_records"]
 
@@ -145,11 +146,8 @@ def to_signals(setup, rec: RunRecord, meta: dict | None = None, output_rate: flo
     ch["speed"] = sd[:, setup.adr.speed_adr]
     ch["seat_travel"] = sd[:, setup.sensor_adr("seat_travel")].copy()
     ch["seat_vel"] = sd[:, setup.sensor_adr("seat_vel")].copy()
-    for tr in setup.params.trailers:
-        # the kingpin load, down on the towing unit: the fifth wheel's plate spring k (q_ref − q)
-        j = m.joint(f"{tr.name}_z")
-        k, q_ref = float(m.jnt_stiffness[j.id]), float(m.qpos_spring[j.qposadr[0]])
-        ch[f"coupling_{tr.name}_force"] = k * (q_ref - sd[:, setup.sensor_adr(f"coupling_{tr.name}_z")])
+    for tr in setup.params.trailers:  # the kingpin load, down on the towing unit
+        ch[f"coupling_{tr.name}_force"] = coupling_load(m, sd, tr.name)
     units = {nm: _unit(nm) for nm in names}
     tc = setup.timestep_choice
     info = {"model": f"mujoco truck ({setup.params.name})", "speed_kmh": round(setup.speed * 3.6, 3),

@@ -254,22 +254,14 @@ class TruckSetup:
         import mujoco
 
         d = self.data if d is None else d
-        if self.leaves is None and self.air is None:
+        hooks = [c.step for c in (self.leaves, self.air) if c is not None]
+        if not hooks:
             mujoco.mj_step(self.model, d, self.nsub)
             return
-        if self.air is None:
-            step = self.leaves.step
-            for _ in range(self.nsub):
-                mujoco.mj_step(self.model, d)
-                step(d.ten_length, d.ctrl, d.qvel)
-            return
-        fan = None if self.leaves is None else self.leaves.step
-        air = self.air.step
         for _ in range(self.nsub):
             mujoco.mj_step(self.model, d)
-            if fan is not None:
-                fan(d.ten_length, d.ctrl, d.qvel)
-            air(d.ten_length, d.ctrl, d.qvel)
+            for step in hooks:
+                step(d.ten_length, d.ctrl, d.qvel)
 
     def sensor_adr(self, name: str) -> int:
         """Address of sensor ``name`` in ``sensordata`` (:func:`truckride.truck.addresses.sensor_adr`)."""

@@ -294,7 +294,7 @@ def compare_layout_ride(name: str, road_class: str = "C", speed: float = 60 / 3.
     from truckride.terrain import generate_road
     from truckride.truck.options import BuildOptions
     from truckride.truck.simulate import TruckSimulation
-    from truckride.validate.checks_pitch_plane import matched_params
+    from truckride.validate.checks_pitch_plane import matched_params, mujoco_road_inputs
 
     p = matched_params(load_params(name))
     p = p.replace(trailers=tuple(dataclasses.replace(t, lumped=tuple(dataclasses.replace(m, z=0.0) for m in t.lumped))
@@ -308,13 +308,8 @@ def compare_layout_ride(name: str, road_class: str = "C", speed: float = 60 / 3.
         model = build_pitch_plane(p, n_modes=6, coupling=p.trailers[0].coupling.vertical_stiffness, air="zener")
     else:
         model = build_pitch_plane(p, n_modes=6, carried=True, fore_aft="servo")
-    U = np.zeros((s.t.size, len(model.inputs)))
-    for i, ax in enumerate(model.meta["axles"]):
-        z = s[f"road_{ax}_L"] - s[f"road_{ax}_L"][0]
-        U[:, 2 * i] = z
-        U[:, 2 * i + 1] = np.gradient(z, 1.0 / s.fs)
     pairs = _aw_pairs(p)
-    sm = simulate_zoh(model, s.t, U, outputs=[b for _, b, _ in pairs])
+    sm = simulate_zoh(model, s.t, mujoco_road_inputs(model, s), outputs=[b for _, b, _ in pairs])
     k = s.t >= RUN_IN
     return {a: (float(rms(weight(s[a][k], s.fs, "Wk"))), float(rms(weight(sm[b][k], s.fs, "Wk"))), kind)
             for a, b, kind in pairs}

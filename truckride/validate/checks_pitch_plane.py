@@ -45,7 +45,7 @@ import numpy as np
 from truckride.validate._util import plt
 from truckride.validate.core import check
 
-__all__ = ["matched_params", "linear_seat", "POINTS", "compare_ride", "plot_ride_comparison"]
+__all__ = ["matched_params", "linear_seat", "POINTS", "compare_ride", "plot_ride_comparison", "mujoco_road_inputs"]
 
 #: (MuJoCo channel, modal output, label, tolerance on a_w)
 POINTS = (
@@ -75,6 +75,18 @@ def matched_params(params, *, friction: bool = False):
                       for a in params.axles)
     lumped = tuple(dataclasses.replace(lm, z=0.0) for lm in params.lumped)
     return dataclasses.replace(params, axles=axles, lumped=lumped, name=f"{params.name}-matched")
+
+
+def mujoco_road_inputs(model, s) -> np.ndarray:
+    """The modal model's road inputs (height and its rate per axle, :data:`model.meta["axles"]`
+    order) from a MuJoCo run's own left-track road under each axle (``road_<axle>_L``), from its
+    start: both models then ride the same road [m, m/s]."""
+    U = np.zeros((s.t.size, len(model.inputs)))
+    for i, ax in enumerate(model.meta["axles"]):
+        z = s[f"road_{ax}_L"] - s[f"road_{ax}_L"][0]
+        U[:, 2 * i] = z
+        U[:, 2 * i + 1] = np.gradient(z, 1.0 / s.fs)
+    return U
 
 
 def compare_ride(params, road_class: str, speed: float, duration: float, *, seed: int = 1,
@@ -118,12 +130,7 @@ def compare_ride(params, road_class: str, speed: float, duration: float, *, seed
                              road_class=road_class)
     model = eq.model
     fs = s.fs
-    U = np.zeros((s.t.size, len(model.inputs)))
-    for i, ax in enumerate(model.meta["axles"]):
-        z = s[f"road_{ax}_L"] - s[f"road_{ax}_L"][0]
-        U[:, 2 * i] = z
-        U[:, 2 * i + 1] = np.gradient(z, 1.0 / fs)
-    sm = simulate_zoh(model, s.t, U, outputs=[p[1] for p in POINTS])
+    sm = simulate_zoh(model, s.t, mujoco_road_inputs(model, s), outputs=[p[1] for p in POINTS])
     k = s.t >= t_settle
     nper = int(WELCH_SEG_S * fs)
     out = {"a_w": {}, "peak_hz": {}, "psd": {}, "df": fs / nper, "speed_m_s": speed, "road_class": road_class,

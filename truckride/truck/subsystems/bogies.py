@@ -100,9 +100,6 @@ def add_walking_beam(spec, bogie, builds, fb, options) -> BogieBuild:
         The unit's frame.
     options : truckride.truck.options.BuildOptions
     """
-    if options.leaf_model != "tendon":
-        raise InputError(f"leaf_model = {options.leaf_model!r} on a walking-beam bogie; allowed: 'tendon' "
-                         "(the SAE three-link leaf is built for single axles)")
     b1, b2 = builds
     s, e = bogie.spread, bogie.pivot_offset
     wa, wb = (s / 2 - e) / s, (s / 2 + e) / s  # the lever rule: b/s on axle 1, a/s on axle 2
@@ -148,8 +145,6 @@ def add_equaliser(spec, bogie, builds, fb, options) -> BogieBuild:
         raise InputError("the built equaliser has symmetric leaves on an equal-armed rocker: rocker_arm_front = "
                          f"rocker_arm_rear (got {bogie.rocker_arm_front:g}, {bogie.rocker_arm_rear:g} m) and eye "
                          "fractions 0.5")
-    if options.leaf_model != "tendon":
-        raise InputError(f"leaf_model = {options.leaf_model!r} on an equaliser bogie; allowed: 'tendon'")
     b1, b2 = builds
     r = bogie.rocker_arm_front
     x_mid = b1.params.x + bogie.spread / 2

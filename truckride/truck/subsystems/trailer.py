@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from truckride.flex_chassis.mjcf_frame import add_frame_chain
+from truckride.params.axle import LEAD_UNIT
 from truckride.params.coupling import coupling_height
 from truckride.truck.subsystems.frame import FrameBuild
 
@@ -33,7 +34,7 @@ __all__ = ["build_trailer", "trailer_ride_height", "coupling_load"]
 def trailer_ride_height(params, unit: str) -> float:
     """Design height of the unit's frame neutral axis above the road [m]: its largest loaded tire
     radius plus its frame's ``height_above_axles``."""
-    frame = params.frame if unit == "lead" else params.trailer(unit).frame
+    frame = params.frame if unit == LEAD_UNIT else params.trailer(unit).frame
     return max(a.tire.radius for a in params.unit_axles(unit)) + frame.height_above_axles
 
 
@@ -99,14 +100,12 @@ def build_trailer(spec, params, trailer, towing: FrameBuild, options, *, lateral
     return FrameBuild(chain=chain, params=trailer.frame, ride=trailer.frame.height_above_axles, z_frame=z_trailer)
 
 
-def coupling_load(m, qpos_or_sensor, trailer_name: str, *, from_sensor: bool = True) -> float:
+def coupling_load(m, qpos_or_sensor, trailer_name: str, *, from_sensor: bool = True):
     """The vertical kingpin load of trailer ``trailer_name`` [N] (positive: the towing unit carries
-    the trailer): k (q_ref − q) of the plate spring ``<trailer>_z``, from a drive's sensordata row
-    (``from_sensor``) or from a qpos vector."""
+    the trailer): k (q_ref − q) of the plate spring ``<trailer>_z``, from sensordata (``from_sensor``:
+    a row, or a record's rows along the last axis) or from qpos; a float for one row, else an array."""
     j = m.joint(f"{trailer_name}_z")
     k, q_ref = float(m.jnt_stiffness[j.id]), float(m.qpos_spring[j.qposadr[0]])
-    if from_sensor:
-        q = float(qpos_or_sensor[m.sensor_adr[m.sensor(f"coupling_{trailer_name}_z").id]])
-    else:
-        q = float(qpos_or_sensor[j.qposadr[0]])
-    return k * (q_ref - q)
+    adr = int(m.sensor_adr[m.sensor(f"coupling_{trailer_name}_z").id]) if from_sensor else int(j.qposadr[0])
+    f = k * (q_ref - np.asarray(qpos_or_sensor, dtype=float)[..., adr])
+    return float(f) if np.ndim(f) == 0 else f
